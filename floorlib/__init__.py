@@ -6,7 +6,7 @@
 4
 """
 
-from . import bench, checks, comfort, design, metrics, model, plotting, transient
+from . import bench, comfort, design, metrics, model, transient
 from .floor import Floor, chain, lumped_link, lumped_mass, paper_floor, specific_load
 from .parameters import EXPECTED_UNITS, load_parameters
 from .response import Modes, modes, resonance, transmissibility, transmissibility_dense
@@ -19,7 +19,6 @@ __all__ = [
     "TimeResponse",
     "bench",
     "chain",
-    "checks",
     "comfort",
     "design",
     "load_parameters",
@@ -29,7 +28,6 @@ __all__ = [
     "model",
     "modes",
     "paper_floor",
-    "plotting",
     "resonance",
     "simulate",
     "specific_load",

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import floorlib as fl
-from floorlib import checks
+from floorlib.book import checks
 
 
 def message(call, *args, **kwargs) -> str:
@@ -156,7 +156,7 @@ def test_file(tmp_path):
 
 
 def test_exported():
-    assert fl.checks is checks
+    assert checks.__name__ == "floorlib.book.checks"
     assert all(callable(getattr(checks, name)) for name in checks.__all__)
 
 

@@ -10,8 +10,8 @@ import pytest
 from matplotlib.patches import FancyBboxPatch, Rectangle
 
 import floorlib as fl
-from floorlib import plotting as fp
 from floorlib import transient
+from floorlib.book import figures as fp
 
 
 @pytest.fixture(autouse=True)

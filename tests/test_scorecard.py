@@ -9,7 +9,7 @@ import pytest
 
 import floorlib as fl
 from floorlib import bench
-from floorlib import scorecard as sc
+from floorlib.paper import scorecard as sc
 
 ROOT = Path(__file__).resolve().parents[1]
 

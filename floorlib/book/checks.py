@@ -11,7 +11,7 @@ A check returns ``None`` when the value is good (so a validation cell shows no o
 never clips or converts a value; only :func:`check_presets`, which parses a comma-separated
 string, returns what it parsed.
 
->>> from floorlib import checks
+>>> from floorlib.book import checks
 >>> checks.check_positive("mp", 150, "kg/m^2")
 >>> checks.check_range("mp_min", 100.0, "mp_max", 450.0)
 >>> checks.check_positive("mp", -10.0, "kg/m^2")
@@ -315,7 +315,7 @@ def check_frequencies(name: str, values, unit: str = "Hz") -> None:
 
 def _parameter_file(parameter_file):
     if parameter_file is None:
-        from .parameters import load_parameters
+        from ..parameters import load_parameters
 
         parameter_file = load_parameters()
     return parameter_file

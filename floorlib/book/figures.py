@@ -28,7 +28,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from cycler import cycler
 
-from .floor import Floor
+from ..floor import Floor
 
 # --- the style ---------------------------------------------------------------------------------
 
@@ -700,7 +700,7 @@ def plot_afr(
     -------
     matplotlib Axes
     """
-    from .response import resonance, transmissibility  # plotting depends on response, not back
+    from ..response import resonance, transmissibility  # plotting depends on response, not back
 
     floor = _single(floor)
     if scale not in ("loglog", "semilogx", "linear"):

@@ -31,10 +31,10 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from . import bench, design, metrics, transient
-from .floor import Floor, paper_floor
-from .model import chain_matrices
-from .response import modes, resonance, transmissibility
+from .. import bench, design, metrics, transient
+from ..floor import Floor, paper_floor
+from ..model import chain_matrices
+from ..response import modes, resonance, transmissibility
 
 __all__ = [
     "CANNOT",
@@ -55,8 +55,8 @@ __all__ = [
     "tolerance_text",
 ]
 
-DEFAULT_PATH = Path(__file__).resolve().parents[1] / "data" / "paper_claims.yml"
-DATA = Path(__file__).resolve().parents[1] / "data"
+DEFAULT_PATH = Path(__file__).resolve().parents[2] / "data" / "paper_claims.yml"
+DATA = Path(__file__).resolve().parents[2] / "data"
 CANNOT = "cannot be checked"
 REPRODUCED, DIFFERS = "reproduced", "differs"
 #: a symbol per status, for tables (they render in any font the book uses)
