@@ -24,8 +24,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-import pint
 from scipy import optimize, signal
+
+from .units import UNIT_ERRORS, registry
 
 __all__ = [
     "FreeOscillation",
@@ -64,7 +65,6 @@ TWO_PI = 2.0 * np.pi
 PERIOD_METHODS = ("span", "regression")
 DECREMENT_METHODS = ("regression", "mean_log", "log_mean_ratio")
 FORMULAS = ("exact", "eq16")
-_UREG = pint.UnitRegistry()
 
 
 # ----------------------------------------------------------------------------- validation helpers
@@ -1173,8 +1173,8 @@ def _read_csv(path) -> list:
 
 def _unit_factor(field_name: str, unit: str, expected: str) -> float:
     try:
-        q = _UREG.Quantity(1.0, unit)
-    except Exception:
+        q = registry().Quantity(1.0, unit)
+    except UNIT_ERRORS:
         raise ValueError(f"{field_name}: unknown unit {unit!r}") from None
     if not q.is_compatible_with(expected):
         raise ValueError(f"{field_name}: unit {unit!r} is not compatible with {expected!r}")
@@ -1243,8 +1243,8 @@ def load_printed(path) -> dict:
         except ValueError:
             raise ValueError(f"{path}: {key}: value must be a number, got {value!r}") from None
         try:
-            si = _UREG.Quantity(v, unit).to_base_units().magnitude
-        except Exception:
+            si = registry().Quantity(v, unit).to_base_units().magnitude
+        except UNIT_ERRORS:
             raise ValueError(f"{path}: {key}: unknown unit {unit!r}") from None
         out[key] = {"text": value, "value": v, "unit": unit, "source": source, "si": float(si)}
     return out

@@ -33,12 +33,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from importlib import resources
 from pathlib import Path
 
 import numpy as np
 
-#: ISO 2631-1:1997 Table 3 as printed (one-third-octave weighting factors x 1000)
-TABLE3_PATH = Path(__file__).resolve().parents[1] / "data" / "iso2631_table3.csv"
+#: ISO 2631-1:1997 Table 3 as printed (one-third-octave weighting factors x 1000): standard
+#: data the core ships (floorlib/data/, a link to data/ in the repository, a file in the wheel)
+TABLE3_PATH = Path(str(resources.files("floorlib") / "data" / "iso2631_table3.csv"))
 
 __all__ = [
     "WEIGHTINGS",

@@ -28,7 +28,6 @@ __all__ = [
     "forbidden_bands",
     "in_bands",
     "admissible_range",
-    "floor_resonance_fn",
     "rigid_floor_density",
 ]
 
@@ -269,65 +268,6 @@ def admissible_range(
         fr_max=np.nanmax(np.where(np.isnan(fr), -np.inf, fr), axis=1),
         bands=bands,
     )
-
-
-def floor_resonance_fn(
-    variant: int = 2,
-    mp=(100.0, 450.0),
-    cra_scale=(1.0,),
-    preset: str = "as_printed",
-    **overrides,
-) -> Callable[[np.ndarray], np.ndarray]:
-    """``Era -> first resonance`` of the paper's floor for every load and rubber stiffness.
-
-    Parameters
-    ----------
-    variant : {1, 2}
-        The paper's floor variant.
-    mp : array_like
-        Specific loads [kg/m^2] to check (the conditions); a fine grid over the load range.
-    cra_scale : array_like
-        Factors on the absorber stiffness ``Cra`` (rubber over temperature: 0.8-1.5
-        for -20 % to +50 %, the paper's ref. [3]).
-    preset : str
-        ``"as_printed"`` or ``"bench_corrected"`` (see :func:`floorlib.paper_floor`).
-    **overrides
-        Further parameters of :func:`floorlib.paper_floor`.
-
-    Returns
-    -------
-    callable
-        ``f(Era)`` with ``Era`` [1/m^2] of shape ``(k,)`` -> first resonance [Hz] of the
-        floor surface, shape ``(k, len(mp), len(cra_scale))``.
-    """
-    from .floor import paper_floor
-    from .response import resonance
-
-    loads = np.atleast_1d(np.asarray(mp, dtype=float))
-    scale = np.atleast_1d(np.asarray(cra_scale, dtype=float))
-    for name, arr in (("mp", loads), ("cra_scale", scale)):
-        if arr.ndim != 1 or not np.all(np.isfinite(arr)) or np.any(arr <= 0):
-            raise ValueError(f"{name}: got {arr!r}, expected a 1-D array of positive values")
-    base = paper_floor(variant=variant, preset=preset, **overrides)
-    cra = np.asarray(base.params["Cra"], dtype=float)
-    if cra.ndim:
-        raise ValueError("Cra: expected one absorber stiffness (a scalar), not an array")
-
-    def fn(era):
-        era = np.asarray(era, dtype=float)
-        floor = paper_floor(
-            variant=variant,
-            preset=preset,
-            **{
-                **overrides,
-                "Era": era[:, None, None],
-                "mp": loads[None, :, None],
-                "Cra": float(cra) * scale[None, None, :],
-            },
-        )
-        return resonance(floor)[0]
-
-    return fn
 
 
 def rigid_floor_density(f, cra, mass_per_area):

@@ -1,19 +1,18 @@
 """The floor as an oscillating chain: lumped masses joined by spring-damper links.
 
 Mass ``i`` sits on link ``i``; link 0 joins the first mass to the car base, whose motion
-y0(t) is prescribed. A chain of any length is one :class:`Floor`; the paper's two variants
-are data (``data/floor_parameters.yml``) turned into lumped values by eq. 1-7 and 19-20.
+y0(t) is prescribed. A chain of any length is one :class:`Floor` (build it with
+:func:`chain`); the paper's two variants are one use of it (:mod:`floorlib.paper`).
 All arrays broadcast like numpy: the last axis is the chain, the leading axes are designs.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
-from .parameters import load_parameters, to_si
+from .validation import fail, real_array
 
 
 @dataclass(frozen=True)
@@ -61,35 +60,69 @@ class Floor:
 
 
 def chain(masses, stiffness, damping, mass_names=None, link_names=None) -> Floor:
-    """A :class:`Floor` for any chain: masses [kg], stiffness [N/m], damping [N s/m].
+    """A :class:`Floor` for any chain of masses and spring-damper links.
 
-    The last axis is the chain (bottom to top); leading axes broadcast. Masses and stiffnesses
-    must be positive, damping non-negative, all finite.
+    Link ``i`` joins mass ``i - 1`` (the car base for ``i = 0``) to mass ``i``, so a chain
+    of ``n`` masses has ``n`` links. The last axis is the chain (bottom to top); leading
+    axes broadcast into a grid of designs.
+
+    Parameters
+    ----------
+    masses : array_like
+        Masses [kg], positive, shape ``(..., n)``.
+    stiffness : array_like
+        Link stiffnesses [N/m], positive, shape ``(..., n)``.
+    damping : array_like
+        Link damping coefficients [N s/m], non-negative, shape ``(..., n)``.
+    mass_names : sequence of str, optional
+        ``n`` names, bottom to top (default ``m1, m2, ...``).
+    link_names : sequence of str, optional
+        ``n`` names, bottom to top (default ``link 1, link 2, ...``).
+
+    Returns
+    -------
+    Floor
+
+    Examples
+    --------
+    >>> floor = chain([100.0, 50.0], [4e5, 1e6], [500.0, 100.0])
+    >>> floor.n, floor.shape
+    (2, ())
+    >>> chain([100.0, 50.0], [4e5, 1e6, 1e6], [500.0, 100.0, 1.0])
+    Traceback (most recent call last):
+    ...
+    ValueError: stiffness = [400000.0, 1000000.0, 1000000.0]: expected one link per mass: 2 masses, but 3 stiffness values (link i joins mass i-1, or the car base, to mass i)
     """
     arrays = {}
-    for name, value, allow_zero in (
-        ("masses", masses, False),
-        ("stiffness", stiffness, False),
-        ("damping", damping, True),
+    for name, value, unit, allow_zero in (
+        ("masses", masses, "kg", False),
+        ("stiffness", stiffness, "N/m", False),
+        ("damping", damping, "N s/m", True),
     ):
-        a = np.asarray(value, dtype=float)
+        a = real_array(name, value, unit)
         if a.ndim == 0:
             a = a[None]
         if not np.all(np.isfinite(a)):
-            raise ValueError(f"{name}: {value!r} contains NaN or infinity (expected finite values)")
+            fail(name, value, f"finite values [{unit}], without NaN or infinity")
         bad = a < 0 if allow_zero else a <= 0
         if np.any(bad):
             expect = "non-negative" if allow_zero else "positive"
-            raise ValueError(
-                f"{name}: {a[bad].ravel()[:3]} not {expect} (expected {expect} values)"
-            )
+            fail(name, value, f"{expect} values [{unit}]; {a[bad].ravel()[0]:g} is not")
         arrays[name] = a
-    n = {a.shape[-1] for a in arrays.values()}
-    if len(n) != 1:
+    n = arrays["masses"].shape[-1]
+    for name in ("stiffness", "damping"):
+        if arrays[name].shape[-1] != n:
+            fail(
+                name,
+                {"stiffness": stiffness, "damping": damping}[name],
+                f"one link per mass: {n} masses, but {arrays[name].shape[-1]} {name} values "
+                "(link i joins mass i-1, or the car base, to mass i)",
+            )
+    try:
+        shape = np.broadcast_shapes(*(a.shape[:-1] for a in arrays.values()))
+    except ValueError:
         shapes = {k: a.shape for k, a in arrays.items()}
-        raise ValueError(f"chain: masses, stiffness, damping differ in chain length: {shapes}")
-    (n,) = n
-    shape = np.broadcast_shapes(*(a.shape[:-1] for a in arrays.values()))
+        fail("masses, stiffness, damping", shapes, "design-grid shapes that broadcast")
     m, k, b = (np.broadcast_to(arrays[x], shape + (n,)).copy() for x in arrays)
     mass_names = (
         tuple(mass_names) if mass_names is not None else tuple(f"m{i + 1}" for i in range(n))
@@ -97,103 +130,7 @@ def chain(masses, stiffness, damping, mass_names=None, link_names=None) -> Floor
     link_names = (
         tuple(link_names) if link_names is not None else tuple(f"link {i + 1}" for i in range(n))
     )
-    if len(mass_names) != n or len(link_names) != n:
-        raise ValueError(f"chain: need {n} mass names and {n} link names")
+    for name, names in (("mass_names", mass_names), ("link_names", link_names)):
+        if len(names) != n:
+            fail(name, names, f"{n} names, one per mass (bottom to top)")
     return Floor(m, k, b, mass_names, link_names)
-
-
-# --- the paper's elements: specific (per-area) parameters -> lumped ones -------------------
-
-
-def lumped_mass(element: str, p: dict):
-    """Lumped mass [kg] of a rigid layer over the area S (eq. 2, 4, 7)."""
-    if element == "beams":  # eq. 2: m3 = gamma_w F S / sp
-        return p["rho_w"] * p["F"] * p["S"] / p["sp"]
-    if element == "plywood":  # eq. 4: m5 = d S gamma_p
-        return p["d"] * p["S"] * p["rho_p"]
-    if element == "load":  # eq. 7: specific load mp times the area
-        return p["mp"] * p["S"]
-    raise ValueError(f"unknown mass element {element!r}; expected beams, plywood or load")
-
-
-def lumped_link(element: str, p: dict):
-    """Lumped stiffness [N/m] and damping [N s/m] of an elastic layer over S (eq. 1, 3, 5, 6, 19, 20)."""
-    if element == "absorbers":  # eq. 1, 19, 20: C2 = Cra Era S, beta2 = bra Era S
-        return p["Cra"] * p["Era"] * p["S"], p["bra"] * p["Era"] * p["S"]
-    if element == "membrane_strips":  # eq. 3: C4 = Cam S a / sp
-        share = p["S"] * p["a"] / p["sp"]
-        return p["Cam"] * share, p["bam"] * share
-    if element == "membrane_layer":  # eq. 5: C6 = Cam S
-        return p["Cam"] * p["S"], p["bam"] * p["S"]
-    if element == "covering":  # eq. 6: C7 = Ccov S
-        return p["Ccov"] * p["S"], p["bcov"] * p["S"]
-    raise ValueError(
-        f"unknown link element {element!r}; expected absorbers, membrane_strips, membrane_layer or covering"
-    )
-
-
-def specific_load(n_passengers, fill, passenger_mass, seats_mass, floor_area):
-    """Specific load mp [kg/m^2] of eq. 7: (np kp mpas + mseat) / Sv."""
-    values = dict(
-        n_passengers=n_passengers,
-        fill=fill,
-        passenger_mass=passenger_mass,
-        seats_mass=seats_mass,
-        floor_area=floor_area,
-    )
-    for name, v in values.items():
-        a = np.asarray(v, dtype=float)
-        if not np.all(np.isfinite(a)) or np.any(a < 0) or (name == "floor_area" and np.any(a <= 0)):
-            raise ValueError(
-                f"specific_load: {name}={v!r} must be finite and non-negative (area > 0)"
-            )
-    return (n_passengers * fill * passenger_mass + seats_mass) / floor_area
-
-
-def paper_floor(
-    variant: int = 2, preset: str = "as_printed", path: str | Path | None = None, **overrides
-) -> Floor:
-    """The paper's floor: variant 1 (five layers, 3 masses) or 2 (seven layers, 4 masses).
-
-    Parameters
-    ----------
-    variant : 1 or 2
-    preset : str
-        A named override set of the parameter file: ``"as_printed"`` (the Fig. 6 values) or
-        ``"bench_corrected"`` (absorber stiffness recomputed from Table 1).
-    path : path, optional
-        Another parameter file.
-    **overrides
-        Any parameter by name, in its SI unit (see ``fl.parameters.EXPECTED_UNITS``) or as a
-        pint Quantity; arrays broadcast into a grid of designs, e.g. ``Era=E[:, None], mp=M[None, :]``.
-    """
-    pf = load_parameters(path)
-    if isinstance(variant, bool) or variant not in pf.variants:
-        raise ValueError(
-            f"variant: {variant!r} is not a floor variant; expected one of {sorted(pf.variants)}"
-        )
-    if preset not in pf.presets:
-        raise ValueError(f"preset: {preset!r} is unknown; expected one of {sorted(pf.presets)}")
-    p = pf.values()
-    p.update({name: q.value for name, q in pf.presets[preset].items()})
-    for name, value in overrides.items():
-        p[name] = to_si(name, value)
-    spec = pf.variants[variant]
-    masses = [lumped_mass(element, p) for _, element in spec["masses"]]
-    links = [lumped_link(element, p) for _, element in spec["links"]]
-    shape = np.broadcast_shapes(*(np.shape(v) for v in p.values()))
-
-    def stack(values):
-        return np.stack(
-            [np.broadcast_to(np.asarray(v, dtype=float), shape) for v in values], axis=-1
-        )
-
-    return Floor(
-        masses=stack(masses),
-        stiffness=stack([k for k, _ in links]),
-        damping=stack([b for _, b in links]),
-        mass_names=tuple(name for name, _ in spec["masses"]),
-        link_names=tuple(name for name, _ in spec["links"]),
-        params=p,
-        variant=variant,
-    )

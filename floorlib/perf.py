@@ -24,8 +24,9 @@ import tracemalloc
 
 import numpy as np
 
-from .floor import Floor, paper_floor
+from .floor import Floor
 from .model import chain_matrices
+from .paper.floor import paper_floor  # perf.py moves to tools/ (issue 14)
 from .response import resonance, transmissibility, transmissibility_dense
 
 

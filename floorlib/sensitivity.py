@@ -7,7 +7,9 @@ The normalised (logarithmic) sensitivity of an output ``y`` to a parameter ``p``
 the percentage change of ``y`` per percent change of ``p``. It is computed by central
 differences in log space, ``(ln y(p e^h) - ln y(p e^-h)) / 2h``, for the first resonance
 ``fr`` and the peak ``|Y_top/Y_0|`` of :func:`floorlib.resonance`, with respect to every
-parameter of the parameter file (the assumed ones included).
+parameter of a design point. The model is any callable ``model(**point) -> Floor``: the
+paper's floor and its parameter file are one such model (:mod:`floorlib.paper.sensitivity`
+binds them).
 
 For the undamped first mode the sensitivities are known in closed form (Rayleigh): with mode
 shape ``phi`` (``phi_-1 = 0`` for the car base), the share of link ``i`` in the strain energy
@@ -18,19 +20,16 @@ gives both; they say which layer the first mode is made of.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import optimize
 
-from .floor import Floor, paper_floor
-from .parameters import EXPECTED_UNITS, load_parameters
+from .floor import Floor
 from .response import modes, resonance
 
 __all__ = [
-    "PARAMETERS",
     "Sensitivity",
-    "assumed_parameters",
     "assumption_swings",
     "energy_shares",
     "normalised_sensitivity",
@@ -38,8 +37,8 @@ __all__ = [
     "solve_parameter",
 ]
 
-#: every parameter of the paper's floor, in the order of the parameter file
-PARAMETERS = tuple(EXPECTED_UNITS)
+#: a floor model: design parameters by name -> Floor
+Model = Callable[..., Floor]
 
 
 @dataclass(frozen=True)
@@ -79,18 +78,20 @@ def _check_step(step) -> float:
     return h
 
 
-def _point(variant, preset, overrides) -> dict:
-    """The full parameter set (SI) of a design point: file values, preset, then overrides."""
-    return dict(paper_floor(variant=variant, preset=preset, **overrides).params)
+def _known(what: str, names, point: dict) -> None:
+    unknown = [p for p in names if p not in point]
+    if unknown:
+        raise ValueError(
+            f"{what} = {unknown!r}: expected names of the design point, from {', '.join(point)}"
+        )
 
 
 def normalised_sensitivity(
-    variant: int = 2,
-    preset: str = "as_printed",
+    model: Model,
+    point: dict,
     parameters=None,
     step: float = 0.01,
     tol: float = 1e-7,
-    **overrides,
 ) -> Sensitivity:
     """Normalised sensitivities of the first resonance and of the peak to floor parameters.
 
@@ -100,19 +101,17 @@ def normalised_sensitivity(
 
     Parameters
     ----------
-    variant : {1, 2}
-        The paper's floor variant.
-    preset : str
-        ``"as_printed"`` or ``"bench_corrected"`` (see :func:`floorlib.paper_floor`).
+    model : callable
+        ``model(**point) -> Floor``: the floor of a set of design parameters.
+    point : dict
+        The design point: every parameter ``model`` takes, by name, as positive numbers in
+        the model's units; arrays broadcast into a grid (e.g. ``mp=np.linspace(100, 450, 36)``).
     parameters : sequence of str, optional
-        Names to differentiate by (default: every parameter of the parameter file).
+        Names to differentiate by (default: every name of ``point``).
     step : float
-        Log step ``h`` (0.01 = +/- 1 %).
+        Log step ``h`` [-] (0.01 = +/- 1 %).
     tol : float
         Resonance search tolerance [Hz].
-    **overrides
-        The design point, as for :func:`floorlib.paper_floor`; arrays give a grid
-        (e.g. ``mp=np.linspace(100, 450, 36)``).
 
     Returns
     -------
@@ -120,28 +119,27 @@ def normalised_sensitivity(
 
     Examples
     --------
-    Absorber stiffness and density enter only as the product ``Cra Era`` (eq. 19):
+    One lightly damped mass on one spring: ``fr = sqrt(k/m) / 2 pi``, so ``S_k = 1/2`` and
+    ``S_m = -1/2`` (to ``O(zeta^2)``, here zeta = 8e-4):
 
-    >>> s = normalised_sensitivity(variant=1, parameters=["Cra", "Era"]).as_dict()
-    >>> bool(abs(s["Cra"] - s["Era"]) < 1e-6)
-    True
+    >>> import floorlib as fl
+    >>> model = lambda m, k: fl.chain([m], [k], [10.0])
+    >>> s = normalised_sensitivity(model, {"m": 100.0, "k": 4e5}).as_dict()
+    >>> round(float(s["k"]), 4), round(float(s["m"]), 4)
+    (0.5, -0.5)
     """
     h = _check_step(step)
-    names = PARAMETERS if parameters is None else tuple(parameters)
-    unknown = [p for p in names if p not in EXPECTED_UNITS]
-    if unknown:
-        raise ValueError(
-            f"parameters: {unknown} unknown; expected names from {', '.join(PARAMETERS)}"
-        )
-    base = _point(variant, preset, overrides)
-    fr0, peak0 = resonance(paper_floor(variant=variant, preset=preset, **base), tol=tol)
+    names = tuple(point) if parameters is None else tuple(parameters)
+    _known("parameters", names, point)
+    base = dict(point)
+    fr0, peak0 = resonance(model(**base), tol=tol)
     s_fr, s_pk = [], []
     for name in names:
         out = []
         for sign in (1.0, -1.0):
             p = dict(base)
             p[name] = np.asarray(base[name], dtype=float) * np.exp(sign * h)
-            out.append(resonance(paper_floor(variant=variant, preset=preset, **p), tol=tol))
+            out.append(resonance(model(**p), tol=tol))
         (f_up, pk_up), (f_dn, pk_dn) = out
         s_fr.append((np.log(f_up) - np.log(f_dn)) / (2 * h))
         s_pk.append((np.log(pk_up) - np.log(pk_dn)) / (2 * h))
@@ -190,17 +188,17 @@ def sdof_frequency(floor: Floor) -> np.ndarray:
     return np.sqrt(floor.stiffness[..., 0] / floor.masses.sum(-1)) / (2 * np.pi)
 
 
-def assumption_swings(
-    ranges: dict, variant: int = 2, preset: str = "as_printed", **overrides
-) -> dict[str, dict[str, np.ndarray]]:
+def assumption_swings(model: Model, point: dict, ranges: dict) -> dict[str, dict[str, np.ndarray]]:
     """First resonance and peak when each parameter alone moves to the ends of its range.
 
     Parameters
     ----------
+    model : callable
+        ``model(**point) -> Floor``.
+    point : dict
+        The design point (arrays give a grid), as for :func:`normalised_sensitivity`.
     ranges : dict
-        ``{name: (low, high)}`` in SI units (see ``floorlib.EXPECTED_UNITS``).
-    variant, preset, **overrides
-        The design point, as for :func:`floorlib.paper_floor` (arrays give a grid).
+        ``{name: (low, high)}`` in the model's units (SI for the paper's floor).
 
     Returns
     -------
@@ -208,35 +206,28 @@ def assumption_swings(
         ``{name: {"fr": [fr_low, fr_high], "peak": [peak_low, peak_high]}}`` (arrays of
         shape ``(2,) + grid shape``) and ``"nominal": {"fr": fr0, "peak": peak0}``.
     """
-    base = _point(variant, preset, overrides)
-    fr0, pk0 = resonance(paper_floor(variant=variant, preset=preset, **base))
+    base = dict(point)
+    fr0, pk0 = resonance(model(**base))
     out = {"nominal": {"fr": np.asarray(fr0), "peak": np.asarray(pk0)}}
     for name, rng in ranges.items():
-        if name not in EXPECTED_UNITS:
-            raise ValueError(
-                f"ranges: {name!r} is not a floor parameter; expected one of {PARAMETERS}"
-            )
+        _known("ranges", [name], point)
         lo, hi = (float(v) for v in rng)
         if not (np.isfinite(lo) and np.isfinite(hi) and 0 < lo <= hi):
             raise ValueError(
                 f"ranges[{name!r}]: {rng!r}, expected (low, high) with 0 < low <= high"
             )
-        ends = [
-            resonance(paper_floor(variant=variant, preset=preset, **{**base, name: v}))
-            for v in (lo, hi)
-        ]
+        ends = [resonance(model(**{**base, name: v})) for v in (lo, hi)]
         fr, pk = (np.stack([np.asarray(e[j]) for e in ends]) for j in (0, 1))
         out[name] = {"fr": fr, "peak": pk}
     return out
 
 
 def solve_parameter(
+    model: Model,
+    point: dict,
     name: str,
     target: float,
-    variant: int = 2,
-    preset: str = "as_printed",
     bracket=(1e-3, 1e3),
-    **overrides,
 ) -> float:
     """The value of one parameter that puts the first resonance at ``target`` [Hz].
 
@@ -245,30 +236,42 @@ def solve_parameter(
 
     Parameters
     ----------
+    model : callable
+        ``model(**point) -> Floor``.
+    point : dict
+        The design point (scalars), as for :func:`normalised_sensitivity`.
     name : str
         The parameter to solve for, e.g. ``"Cra"``.
     target : float
         Wanted first resonance [Hz], > 0.
-    variant, preset, **overrides
-        The design point (scalars), as for :func:`floorlib.paper_floor`.
     bracket : (float, float)
-        Search range as factors of the nominal value of ``name``.
+        Search range as factors [-] of the nominal value of ``name``.
 
     Returns
     -------
     float
-        The parameter value in its SI unit; NaN when no value in the bracket reaches ``target``.
+        The parameter value in the model's unit; NaN when no value in the bracket reaches
+        ``target``.
+
+    Examples
+    --------
+    >>> import floorlib as fl
+    >>> model = lambda m, k: fl.chain([m], [k], [0.0])
+    >>> k = solve_parameter(model, {"m": 100.0, "k": 4e5}, "k", 5.0)
+    >>> round(k / (100.0 * (2 * 3.141592653589793 * 5.0) ** 2), 6)  # k = m (2 pi f)^2
+    1.0
     """
-    if name not in EXPECTED_UNITS:
-        raise ValueError(f"name: {name!r} is not a floor parameter; expected one of {PARAMETERS}")
+    from scipy import optimize  # imported on use: scipy.optimize costs ~0.3 s at import
+
+    _known("name", [name], point)
     if not (np.isfinite(target) and target > 0):
-        raise ValueError(f"target: {target!r}, expected a positive frequency in Hz")
-    base = _point(variant, preset, overrides)
+        raise ValueError(f"target = {target!r}: expected a positive frequency [Hz]")
+    base = dict(point)
     nominal = float(base[name])
 
     def miss(log_factor):
         p = {**base, name: nominal * np.exp(log_factor)}
-        fr, _ = resonance(paper_floor(variant=variant, preset=preset, **p), tol=1e-7)
+        fr, _ = resonance(model(**p), tol=1e-7)
         return np.log(float(fr)) - np.log(target)
 
     lo, hi = np.log(bracket[0]), np.log(bracket[1])
@@ -278,8 +281,3 @@ def solve_parameter(
     except ValueError:
         return float("nan")
     return nominal * float(np.exp(optimize.brentq(miss, lo, hi, xtol=1e-10)))
-
-
-def assumed_parameters() -> tuple[str, ...]:
-    """Names of the parameters the paper does not print (``assumed: true`` in the file)."""
-    return tuple(n for n, p in load_parameters().parameters.items() if p.assumed)

@@ -5,6 +5,7 @@ import pytest
 
 import floorlib as fl
 from floorlib import design
+from floorlib.paper import design as paper_design
 
 C = 1.9e5  # N/m per absorber
 LOADS = np.linspace(125.0, 475.0, 15)  # total moving mass per m^2 [kg/m^2], empty to crowded
@@ -121,7 +122,7 @@ def test_paper_floor_is_nearly_a_rigid_bounce():
     series with the much stiffer membrane and covering: the computed resonance agrees with
     sqrt(k_series / m_total) / 2 pi within a few per cent (damping lowers the peak a little)."""
     era, mp = np.array([4.0, 10.0, 20.0]), np.array([100.0, 450.0])
-    fn = design.floor_resonance_fn(2, mp=mp, cra_scale=[1.0, 1.5], preset="bench_corrected")
+    fn = paper_design.floor_resonance_fn(2, mp=mp, cra_scale=[1.0, 1.5], preset="bench_corrected")
     fr = fn(era)
     assert fr.shape == (3, 2, 2)
     base = fl.paper_floor(2, preset="bench_corrected")
@@ -154,6 +155,6 @@ def test_bad_input():
     with pytest.raises(ValueError, match="tones"):
         design.forbidden_bands((np.nan,), 0.5)
     with pytest.raises(ValueError, match="mp"):
-        design.floor_resonance_fn(2, mp=[-100.0, 450.0])
+        paper_design.floor_resonance_fn(2, mp=[-100.0, 450.0])
     with pytest.raises(ValueError, match="variant"):
-        design.floor_resonance_fn(3)
+        paper_design.floor_resonance_fn(3)

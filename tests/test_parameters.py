@@ -8,7 +8,10 @@ import pytest
 import yaml
 
 import floorlib as fl
-from floorlib.parameters import DEFAULT_PATH, ureg
+from floorlib.paper.parameters import DEFAULT_PATH
+from floorlib.units import registry
+
+ureg = registry()
 
 
 def test_every_value_has_unit_and_source_and_assumptions_are_marked():
@@ -76,14 +79,14 @@ def test_preset_bench_corrected_changes_absorbers_and_membrane():
 @pytest.mark.parametrize(
     "overrides, match",
     [
-        ({"mp": -150.0}, r"mp: value -150.0 must be positive"),
-        ({"Era": 0.0}, r"Era: .* must be positive"),
-        ({"Cam": float("nan")}, r"Cam: .* not finite"),
-        ({"Cam": ureg.Quantity(1e8, "N/m")}, r"Cam: unit .* expected N/m\^3"),
-        ({"Cra": ureg.Quantity(4.8e4, "N/m^3")}, r"Cra: unit .* expected N/m"),
-        ({"massp": 150.0}, r"unknown floor parameter 'massp'"),
-        ({"mp": "heavy"}, r"mp: value 'heavy' is not a number"),
-        ({"mp": np.array([100.0, -1.0])}, r"mp: .* must be positive"),
+        ({"mp": -150.0}, r"mp = -150.0: expected positive values \[kg/m\^2\]"),
+        ({"Era": 0.0}, r"Era = 0.0: expected positive"),
+        ({"Cam": float("nan")}, r"Cam = nan: expected finite"),
+        ({"Cam": ureg.Quantity(1e8, "N/m")}, r"Cam = 100000000.0 N / m: expected a value in N/m\^3"),
+        ({"Cra": ureg.Quantity(4.8e4, "N/m^3")}, r"Cra = .*: expected a value in N/m \("),
+        ({"massp": 150.0}, r"parameter = 'massp': expected a floor parameter"),
+        ({"mp": "heavy"}, r"mp = 'heavy': expected a number"),
+        ({"mp": np.array([100.0, -1.0])}, r"mp = array\(\[100., +-1.\]\): expected positive"),
     ],
 )
 def test_bad_overrides_are_clear_errors(overrides, match):
@@ -98,7 +101,7 @@ def test_unknown_variant(variant):
 
 
 def test_unknown_preset():
-    with pytest.raises(ValueError, match="preset: 'warm'"):
+    with pytest.raises(ValueError, match="preset = 'warm': expected a parameter preset"):
         fl.paper_floor(variant=1, preset="warm")
 
 
@@ -113,18 +116,18 @@ def _write_modified(tmp_path, edit):
 @pytest.mark.parametrize(
     "edit, match",
     [
-        (lambda r: r["parameters"]["Cam"].update(unit="N/m"), r"Cam: unit N / m .*expected N/m\^3"),
-        (lambda r: r["parameters"]["Cra"].update(unit="N/m^3"), r"Cra: unit .*expected N/m"),
-        (lambda r: r["parameters"]["mp"].update(value=-100.0), r"mp: value .* must be positive"),
+        (lambda r: r["parameters"]["Cam"].update(unit="N/m"), r"Cam = 103000000.0 N / m: expected a value in N/m\^3"),
+        (lambda r: r["parameters"]["Cra"].update(unit="N/m^3"), r"Cra = 48000.0 N / m \*\* 3: expected a value in N/m "),
+        (lambda r: r["parameters"]["mp"].update(value=-100.0), r"mp = -100.0: expected positive"),
         (lambda r: r["parameters"]["d"].update(value=math.nan), r"d: value is NaN"),
         (lambda r: r["parameters"]["S"].pop("unit"), r"S: missing field 'unit'"),
         (lambda r: r["parameters"]["S"].pop("source"), r"S: missing field 'source'"),
         (lambda r: r["parameters"].pop("rho_p"), r"missing parameter\(s\) \['rho_p'\]"),
         (
             lambda r: r["parameters"].update(zeta={"value": 1, "unit": "", "source": "x"}),
-            r"unknown floor parameter 'zeta'",
+            r"parameter = 'zeta': expected a floor parameter",
         ),
-        (lambda r: r["parameters"]["a"].update(unit="blorps"), r"a: unit .* not a unit"),
+        (lambda r: r["parameters"]["a"].update(unit="blorps"), r"a unit = 'blorps': expected a unit pint understands"),
         (lambda r: r["parameters"]["a"].update(value="wide"), r"a: value 'wide' is not a number"),
     ],
 )
@@ -156,7 +159,7 @@ def test_chain_rejects_bad_arrays():
         fl.chain([1.0], [1.0], [-0.1])
     with pytest.raises(ValueError, match="stiffness.*NaN"):
         fl.chain([1.0], [np.nan], [0.0])
-    with pytest.raises(ValueError, match="chain length"):
+    with pytest.raises(ValueError, match="one link per mass: 2 masses, but 1 stiffness values"):
         fl.chain([1.0, 2.0], [1.0], [0.0])
 
 

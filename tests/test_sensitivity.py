@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import floorlib as fl
-from floorlib import sensitivity as sn
+from floorlib.paper import sensitivity as sn
 
 STIFF = ("Cra", "Cam", "Ccov")
 DAMP = ("bra", "bam", "bcov")

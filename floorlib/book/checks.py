@@ -27,6 +27,8 @@ import numbers
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
+from ..validation import fail
+
 __all__ = [
     "check_choice",
     "check_file",
@@ -45,8 +47,7 @@ __all__ = [
 ]
 
 
-def _fail(name: str, value, expected: str):
-    raise ValueError(f"{name} = {value!r}: expected {expected}")
+_fail = fail  # the package's one wording, "name = value: expected ..."
 
 
 def _unit(unit: str) -> str:
@@ -315,7 +316,7 @@ def check_frequencies(name: str, values, unit: str = "Hz") -> None:
 
 def _parameter_file(parameter_file):
     if parameter_file is None:
-        from ..parameters import load_parameters
+        from ..paper.parameters import load_parameters
 
         parameter_file = load_parameters()
     return parameter_file
@@ -327,8 +328,8 @@ def check_variant(variant, parameter_file=None, name: str = "variant") -> None:
     Parameters
     ----------
     variant
-    parameter_file : floorlib.parameters.ParameterFile, optional
-        Defaults to :func:`floorlib.load_parameters` (``data/floor_parameters.yml``).
+    parameter_file : floorlib.paper.ParameterFile, optional
+        Defaults to :func:`floorlib.paper.load_parameters` (``data/floor_parameters.yml``).
     name : str
         The parameter's name in the message.
 

@@ -32,9 +32,12 @@ import numpy as np
 import yaml
 
 from .. import bench, design, metrics, transient
-from ..floor import Floor, paper_floor
+from ..floor import Floor
 from ..model import chain_matrices
 from ..response import modes, resonance, transmissibility
+from .datafiles import DATA
+from .design import floor_resonance_fn
+from .floor import paper_floor
 
 __all__ = [
     "CANNOT",
@@ -55,8 +58,7 @@ __all__ = [
     "tolerance_text",
 ]
 
-DEFAULT_PATH = Path(__file__).resolve().parents[2] / "data" / "paper_claims.yml"
-DATA = Path(__file__).resolve().parents[2] / "data"
+DEFAULT_PATH = DATA / "paper_claims.yml"  # package data: floorlib/paper/data -> data/
 CANNOT = "cannot be checked"
 REPRODUCED, DIFFERS = "reproduced", "differs"
 #: a symbol per status, for tables (they render in any font the book uses)
@@ -996,7 +998,7 @@ def reductions_peak(preset):
 def admissible_era(preset):
     """Admissible absorber density [1/m^2]: fr avoids 7.5 +/- 0.5 Hz, 38 +/- 0.5 Hz and 20-50 Hz
     for every load 100-450 kg/m^2 (``fl.design``); the first admissible interval (NaN if none)."""
-    fn = design.floor_resonance_fn(2, mp=np.linspace(*MP_RANGE, 8), preset=preset)
+    fn = floor_resonance_fn(2, mp=np.linspace(*MP_RANGE, 8), preset=preset)
     r = design.admissible_range(fn, *ERA_RANGE, design.forbidden_bands(), n_grid=121)
     if r.empty:
         return Computed(float("nan"), text="none")

@@ -1,6 +1,6 @@
-"""Load and validate the floor parameter file: every value with its unit (pint) and source.
+"""Load and validate the paper's floor parameter file: every value with its unit (pint) and source.
 
-The file (``data/floor_parameters.yml``) maps each parameter name to ``value``, ``unit``,
+The file (``data/floor_parameters.yml``, shipped as package data) maps each parameter name to ``value``, ``unit``,
 ``source`` (and ``assumed: true`` for values the paper does not print). Values are converted
 to SI on load; a unit of the wrong dimension (a stiffness in N/m where N/m^3 is meant), a
 missing field, a non-finite or non-positive value, or an unknown name is a ``ValueError``
@@ -15,11 +15,14 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import pint
 import yaml
 
-#: the parameter file shipped with the repository
-DEFAULT_PATH = Path(__file__).resolve().parents[1] / "data" / "floor_parameters.yml"
+from ..units import to_unit
+from ..validation import fail
+from .datafiles import data_path
+
+#: the parameter file shipped with floorlib.paper (``data/floor_parameters.yml``)
+DEFAULT_PATH = data_path("floor_parameters.yml")
 
 #: expected SI unit of every parameter of the paper's floor
 EXPECTED_UNITS = {
@@ -39,8 +42,6 @@ EXPECTED_UNITS = {
     "mp": "kg/m^2",
     "S": "m^2",
 }
-
-ureg = pint.UnitRegistry()
 
 
 @dataclass(frozen=True)
@@ -74,46 +75,17 @@ def to_si(name: str, value, unit: str | None = None) -> float | np.ndarray:
 
     A plain number or array is taken to be in ``unit`` if given, else already in the expected
     SI unit. Raises ``ValueError`` for an unknown name, a unit of the wrong dimension, or a value
-    that is not finite and positive.
+    that is not a finite positive real number (strings and complex numbers are refused).
     """
     if name not in EXPECTED_UNITS:
-        raise ValueError(
-            f"unknown floor parameter {name!r}; expected one of {', '.join(sorted(EXPECTED_UNITS))}"
-        )
+        fail("parameter", name, "a floor parameter, one of " + ", ".join(sorted(EXPECTED_UNITS)))
     expected = EXPECTED_UNITS[name]
-    if isinstance(value, pint.Quantity):
-        quantity = value
-    else:
-        if unit is None:
-            unit = expected
-        parsed = _parse_unit(name, unit)
-        try:
-            quantity = ureg.Quantity(value, parsed)
-        except (TypeError, ValueError) as exc:
-            raise ValueError(
-                f"{name}: value {value!r} is not a number (expected a number in {expected})"
-            ) from exc
-    if not quantity.check(ureg.Unit(expected)):
-        raise ValueError(
-            f"{name}: unit {quantity.units:~} has dimension {quantity.dimensionality}, "
-            f"expected {expected} ({ureg.Unit(expected).dimensionality})"
-        )
-    try:
-        magnitude = np.asarray(quantity.to(expected).magnitude, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"{name}: value {value!r} is not a number (expected {expected})") from exc
+    magnitude = np.asarray(to_unit(name, value, expected, unit))
     if not np.all(np.isfinite(magnitude)):
-        raise ValueError(f"{name}: value {value!r} is not finite (expected a finite {expected})")
+        fail(name, value, f"finite values [{expected}]")
     if not np.all(magnitude > 0):
-        raise ValueError(f"{name}: value {value!r} must be positive (in {expected})")
+        fail(name, value, f"positive values [{expected}]")
     return float(magnitude) if magnitude.ndim == 0 else magnitude
-
-
-def _parse_unit(name: str, unit: str) -> pint.Unit:
-    try:
-        return ureg.Unit(unit)
-    except Exception as exc:  # pint raises several error types for bad unit strings
-        raise ValueError(f"{name}: unit {unit!r} is not a unit pint understands") from exc
 
 
 def _parse_parameter(name: str, entry, where: str) -> Parameter:
