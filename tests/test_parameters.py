@@ -82,7 +82,10 @@ def test_preset_bench_corrected_changes_absorbers_and_membrane():
         ({"mp": -150.0}, r"mp = -150.0: expected positive values \[kg/m\^2\]"),
         ({"Era": 0.0}, r"Era = 0.0: expected positive"),
         ({"Cam": float("nan")}, r"Cam = nan: expected finite"),
-        ({"Cam": ureg.Quantity(1e8, "N/m")}, r"Cam = 100000000.0 N / m: expected a value in N/m\^3"),
+        (
+            {"Cam": ureg.Quantity(1e8, "N/m")},
+            r"Cam = 100000000.0 N / m: expected a value in N/m\^3",
+        ),
         ({"Cra": ureg.Quantity(4.8e4, "N/m^3")}, r"Cra = .*: expected a value in N/m \("),
         ({"massp": 150.0}, r"parameter = 'massp': expected a floor parameter"),
         ({"mp": "heavy"}, r"mp = 'heavy': expected a number"),
@@ -116,8 +119,14 @@ def _write_modified(tmp_path, edit):
 @pytest.mark.parametrize(
     "edit, match",
     [
-        (lambda r: r["parameters"]["Cam"].update(unit="N/m"), r"Cam = 103000000.0 N / m: expected a value in N/m\^3"),
-        (lambda r: r["parameters"]["Cra"].update(unit="N/m^3"), r"Cra = 48000.0 N / m \*\* 3: expected a value in N/m "),
+        (
+            lambda r: r["parameters"]["Cam"].update(unit="N/m"),
+            r"Cam = 103000000.0 N / m: expected a value in N/m\^3",
+        ),
+        (
+            lambda r: r["parameters"]["Cra"].update(unit="N/m^3"),
+            r"Cra = 48000.0 N / m \*\* 3: expected a value in N/m ",
+        ),
         (lambda r: r["parameters"]["mp"].update(value=-100.0), r"mp = -100.0: expected positive"),
         (lambda r: r["parameters"]["d"].update(value=math.nan), r"d: value is NaN"),
         (lambda r: r["parameters"]["S"].pop("unit"), r"S: missing field 'unit'"),
@@ -127,7 +136,10 @@ def _write_modified(tmp_path, edit):
             lambda r: r["parameters"].update(zeta={"value": 1, "unit": "", "source": "x"}),
             r"parameter = 'zeta': expected a floor parameter",
         ),
-        (lambda r: r["parameters"]["a"].update(unit="blorps"), r"a unit = 'blorps': expected a unit pint understands"),
+        (
+            lambda r: r["parameters"]["a"].update(unit="blorps"),
+            r"a unit = 'blorps': expected a unit pint understands",
+        ),
         (lambda r: r["parameters"]["a"].update(value="wide"), r"a: value 'wide' is not a number"),
     ],
 )
