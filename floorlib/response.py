@@ -22,6 +22,7 @@ import numpy as np
 
 from .floor import Floor
 from .model import chain_matrices, state_matrix
+from .validation import finite_array
 
 _QUANTITY_POWER = {"displacement": 0, "velocity": 1, "acceleration": 2}
 _ENGINES = ("auto", "numba", "numpy")
@@ -54,11 +55,9 @@ def _flat_chain(floor: Floor):
 
 
 def _check_frequencies(f) -> np.ndarray:
-    f = np.atleast_1d(np.asarray(f, dtype=float))
+    f = np.atleast_1d(finite_array("f", f, "Hz", low=0.0))  # names f: inf, 'abc', 1j refused
     if f.ndim != 1:
         raise ValueError(f"f: expected a 1-D array of frequencies in Hz, got shape {f.shape}")
-    if not np.all(np.isfinite(f)) or np.any(f < 0):
-        raise ValueError(f"f: frequencies must be finite and >= 0 Hz, got {f[~(f >= 0)][:3]}")
     return f
 
 

@@ -128,10 +128,22 @@ def _write_modified(tmp_path, edit):
             r"Cra = 48000.0 N / m \*\* 3: expected a value in N/m ",
         ),
         (lambda r: r["parameters"]["mp"].update(value=-100.0), r"mp = -100.0: expected positive"),
-        (lambda r: r["parameters"]["d"].update(value=math.nan), r"d: value is NaN"),
-        (lambda r: r["parameters"]["S"].pop("unit"), r"S: missing field 'unit'"),
-        (lambda r: r["parameters"]["S"].pop("source"), r"S: missing field 'source'"),
-        (lambda r: r["parameters"].pop("rho_p"), r"missing parameter\(s\) \['rho_p'\]"),
+        (
+            lambda r: r["parameters"]["d"].update(value=math.nan),
+            r"d.value = nan: expected a number \[m\], not NaN",
+        ),
+        (
+            lambda r: r["parameters"]["S"].pop("unit"),
+            r"S = \[.*\]: expected a mapping with value, unit, source, plausible; 'unit' is missing",
+        ),
+        (
+            lambda r: r["parameters"]["S"].pop("source"),
+            r"S = \[.*\]: expected a mapping .*; 'source' is missing",
+        ),
+        (
+            lambda r: r["parameters"].pop("rho_p"),
+            r"parameters = \[.*\]: expected every floor parameter; missing \['rho_p'\]",
+        ),
         (
             lambda r: r["parameters"].update(zeta={"value": 1, "unit": "", "source": "x"}),
             r"parameter = 'zeta': expected a floor parameter",
@@ -140,7 +152,10 @@ def _write_modified(tmp_path, edit):
             lambda r: r["parameters"]["a"].update(unit="blorps"),
             r"a unit = 'blorps': expected a unit pint understands",
         ),
-        (lambda r: r["parameters"]["a"].update(value="wide"), r"a: value 'wide' is not a number"),
+        (
+            lambda r: r["parameters"]["a"].update(value="wide"),
+            r"a.value = 'wide': expected a number \[m\]",
+        ),
     ],
 )
 def test_bad_parameter_file_is_clear_error(tmp_path, edit, match):
@@ -177,7 +192,9 @@ def test_chain_rejects_bad_arrays():
 
 def test_transmissibility_rejects_bad_frequencies_and_options():
     floor = fl.paper_floor(variant=1)
-    with pytest.raises(ValueError, match="f: frequencies"):
+    with pytest.raises(
+        ValueError, match=r"f = \[1.0, -2.0\]: expected finite numbers >= 0 \[Hz\]; -2 is not"
+    ):
         fl.transmissibility(floor, [1.0, -2.0])
     with pytest.raises(ValueError, match="quantity"):
         fl.transmissibility(floor, [1.0], quantity="jerk")

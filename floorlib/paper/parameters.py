@@ -1,28 +1,39 @@
 """Load and validate the paper's floor parameter file: every value with its unit (pint) and source.
 
-The file (``data/floor_parameters.yml``, shipped as package data) maps each parameter name to ``value``, ``unit``,
-``source`` (and ``assumed: true`` for values the paper does not print). Values are converted
-to SI on load; a unit of the wrong dimension (a stiffness in N/m where N/m^3 is meant), a
-missing field, a non-finite or non-positive value, or an unknown name is a ``ValueError``
-that names the field, the value and what was expected.
+The file (``data/floor_parameters.yml``, shipped as package data) maps each parameter name to
+``value``, ``unit``, ``source``, ``plausible`` (a range with its reason) and ``assumed: true``
+for values the paper does not print. Values are converted to SI on load; a unit of the wrong
+dimension (a stiffness in N/m where N/m^3 is meant), a missing field, a non-finite or
+non-positive value, a value outside its plausible range, a duplicate key or an unknown name
+is a ``ValueError`` that names the field, the value and what was expected.
 """
 
 from __future__ import annotations
 
 import functools
 import math
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from ..units import to_unit
-from ..validation import fail
+from ..validation import check_bool, fail
+from ..yamlio import load_yaml
 from .datafiles import data_path
 
 #: the parameter file shipped with floorlib.paper (``data/floor_parameters.yml``)
 DEFAULT_PATH = data_path("floor_parameters.yml")
+
+#: the elements :func:`floorlib.paper.floor.lumped_mass` and ``lumped_link`` know
+MASS_ELEMENTS = ("beams", "plywood", "load")
+LINK_ELEMENTS = ("absorbers", "membrane_strips", "membrane_layer", "covering")
+#: fields of a parameter entry (``plausible`` is required in ``parameters``, not in presets)
+FIELDS = ("value", "unit", "source", "description", "assumed", "plausible")
+#: what a value outside its plausible range does: fail (a slip such as g for kg) or warn
+#: (a user may legitimately model a floor there)
+OUTSIDE = ("error", "warn")
 
 #: expected SI unit of every parameter of the paper's floor
 EXPECTED_UNITS = {
@@ -54,6 +65,10 @@ class Parameter:
     source: str
     description: str = ""
     assumed: bool = False
+    #: plausible range (low, high) in the SI unit, and why; outside it loading fails or warns
+    plausible: tuple[float, float] | None = None
+    plausible_why: str = ""
+    outside: str = "error"
 
 
 @dataclass(frozen=True)
@@ -88,62 +103,204 @@ def to_si(name: str, value, unit: str | None = None) -> float | np.ndarray:
     return float(magnitude) if magnitude.ndim == 0 else magnitude
 
 
-def _parse_parameter(name: str, entry, where: str) -> Parameter:
-    if not isinstance(entry, dict):
-        raise ValueError(
-            f"{where}{name}: expected a mapping with value, unit, source; got {entry!r}"
-        )
-    for field in ("value", "unit", "source"):
-        if field not in entry:
-            raise ValueError(f"{where}{name}: missing field {field!r} (needs value, unit, source)")
-    value = entry["value"]
+def _number(field: str, value, unit: str) -> float:
     if isinstance(value, str):  # PyYAML reads 4.8e4 (no sign in the exponent) as a string
         try:
             value = float(value)
         except ValueError:
-            raise ValueError(f"{where}{name}: value {value!r} is not a number") from None
+            fail(field, value, f"a number [{unit}]")
     if isinstance(value, bool) or not isinstance(value, int | float):
-        raise ValueError(f"{where}{name}: value {value!r} is not a number")
+        fail(field, value, f"a number [{unit}]")
     if isinstance(value, float) and math.isnan(value):
-        raise ValueError(f"{where}{name}: value is NaN (expected a number in {entry['unit']})")
-    unknown = set(entry) - {"value", "unit", "source", "description", "assumed"}
+        fail(field, value, f"a number [{unit}], not NaN")
+    return float(value)
+
+
+def _plausible(field: str, spec, unit: str, name: str):
+    """``(low, high)`` in SI, the reason, and error/warn from a ``plausible`` mapping."""
+    expected = (
+        "a mapping {min: low, max: high, why: reason} in the parameter's SI unit "
+        "(optionally outside: error or warn)"
+    )
+    if not isinstance(spec, dict) or not {"min", "max", "why"} <= set(spec):
+        fail(field, spec, expected)
+    unknown = set(spec) - {"min", "max", "why", "outside"}
     if unknown:
-        raise ValueError(f"{where}{name}: unknown field(s) {sorted(unknown)}")
-    si = to_si(name, value, str(entry["unit"]))
+        fail(field, spec, f"{expected}; unknown key(s) {sorted(unknown)}")
+    low = to_si(name, _number(f"{field}.min", spec["min"], unit), unit)
+    high = to_si(name, _number(f"{field}.max", spec["max"], unit), unit)
+    if not low < high:
+        fail(field, spec, "min < max")
+    outside = spec.get("outside", "error")
+    if outside not in OUTSIDE:
+        fail(f"{field}.outside", outside, "error or warn")
+    why = spec["why"]
+    if not isinstance(why, str) or not why.strip():
+        fail(f"{field}.why", why, "a one-line reason for the range")
+    return (low, high), why, outside
+
+
+def check_plausible(parameter: Parameter, value, where: str = "") -> None:
+    """Refuse (or warn about, if the file says so) a value outside the parameter's plausible range.
+
+    Parameters
+    ----------
+    parameter : Parameter
+        The parameter, with its ``plausible`` range (SI).
+    value : float
+        The value to check, in the parameter's SI unit.
+    where : str
+        Prefix for the message (e.g. ``"preset bench_corrected: "``).
+    """
+    if parameter.plausible is None:
+        return
+    low, high = parameter.plausible
+    if low <= value <= high:
+        return
+    text = (
+        f"{where}{parameter.name} = {value:g} {parameter.unit}: expected a plausible value in "
+        f"[{low:g}, {high:g}] {parameter.unit} ({parameter.plausible_why}); a slip of unit "
+        "(g for kg, mm for m) gives such a value"
+    )
+    if parameter.outside == "warn":
+        warnings.warn(text, UserWarning, stacklevel=4)
+    else:
+        raise ValueError(text)
+
+
+def _parse_parameter(name: str, entry, where: str, require_plausible: bool) -> Parameter:
+    field = f"{where}{name}"
+    if not isinstance(entry, dict):
+        fail(field, entry, "a mapping with value, unit, source")
+    needed = ("value", "unit", "source") + (("plausible",) if require_plausible else ())
+    for key in needed:
+        if key not in entry:
+            fail(field, sorted(entry), f"a mapping with {', '.join(needed)}; {key!r} is missing")
+    unknown = set(entry) - set(FIELDS)
+    if unknown:
+        fail(
+            field, sorted(entry), f"only the fields {', '.join(FIELDS)}; unknown {sorted(unknown)}"
+        )
+    unit = entry["unit"]
+    if not isinstance(unit, str):
+        fail(f"{field}.unit", unit, f"a unit written as a string, e.g. {EXPECTED_UNITS[name]!r}")
+    value = _number(f"{field}.value", entry["value"], unit)
+    si = to_si(name, value, unit)
+    plausible, why, outside = None, "", "error"
+    if "plausible" in entry:
+        si_unit = EXPECTED_UNITS[name]
+        plausible, why, outside = _plausible(
+            f"{field}.plausible", entry["plausible"], si_unit, name
+        )
     return Parameter(
         name=name,
         value=si,
         unit=EXPECTED_UNITS[name],
         source=str(entry["source"]),
         description=str(entry.get("description", "")),
-        assumed=bool(entry.get("assumed", False)),
+        assumed=check_bool(f"{field}.assumed", entry.get("assumed", False)),
+        plausible=plausible,
+        plausible_why=why,
+        outside=outside,
     )
 
 
+def _parse_variant(path, key, spec) -> tuple[int, dict]:
+    field = f"{path}: variants.{key}"
+    if isinstance(key, bool) or not isinstance(key, int):
+        fail(f"{path}: variant key", key, "an integer variant number (1, 2, ...), unquoted")
+    if not isinstance(spec, dict):
+        fail(field, spec, "a mapping with title, masses and links")
+    for part, elements in (("masses", MASS_ELEMENTS), ("links", LINK_ELEMENTS)):
+        if part not in spec:
+            fail(
+                field,
+                sorted(spec),
+                f"the keys 'masses' and 'links' (lists of [name, element]); {part!r} is missing",
+            )
+        items = spec[part]
+        if not isinstance(items, list) or not items:
+            fail(f"{field}.{part}", items, "a non-empty list of [name, element] pairs")
+        for item in items:
+            if not (isinstance(item, list) and len(item) == 2 and item[1] in elements):
+                fail(
+                    f"{field}.{part}",
+                    item,
+                    f"a [name, element] pair with element one of {', '.join(elements)}",
+                )
+    if len(spec["masses"]) != len(spec["links"]):
+        fail(
+            field,
+            f"{len(spec['masses'])} masses, {len(spec['links'])} links",
+            "one link per mass (link i joins mass i-1, or the car base, to mass i)",
+        )
+    return key, spec
+
+
 def load_parameters(path: str | Path | None = None) -> ParameterFile:
-    """Read and validate a floor parameter file (default: ``data/floor_parameters.yml``)."""
+    """Read and validate a floor parameter file (default: the one shipped with floorlib.paper).
+
+    Duplicate keys, unknown fields or parameters, a unit of the wrong dimension, a value
+    outside its plausible range (``plausible`` in the file), ``assumed`` that is not a bool,
+    or a variant whose masses and links do not pair up are refused with a ``ValueError``
+    that names the field, the value and what was expected.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path, optional
+        Another parameter file in the same format (``data/floor_parameters.yml``).
+
+    Returns
+    -------
+    ParameterFile
+    """
     path = Path(path) if path is not None else DEFAULT_PATH
     return _load_cached(path.resolve(), path.stat().st_mtime_ns)
 
 
 @functools.lru_cache(maxsize=8)
 def _load_cached(path: Path, _mtime: int) -> ParameterFile:
-    try:
-        raw = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        raise ValueError(f"{path}: not valid YAML ({exc})") from exc
+    raw = load_yaml(path)
     if not isinstance(raw, dict) or "parameters" not in raw or "variants" not in raw:
-        raise ValueError(f"{path}: expected top-level keys 'parameters' and 'variants'")
+        found = sorted(raw) if isinstance(raw, dict) else raw
+        fail(f"{path}: top level", found, "the keys 'parameters' and 'variants'")
     entries = raw["parameters"] or {}
+    if not isinstance(entries, dict):
+        fail(f"{path}: parameters", entries, "a mapping of parameter names to entries")
+    unknown = set(entries) - set(EXPECTED_UNITS)
+    if unknown:
+        fail(
+            f"{path}: parameter",
+            sorted(unknown)[0],
+            "a floor parameter, one of " + ", ".join(EXPECTED_UNITS),
+        )
     missing = set(EXPECTED_UNITS) - set(entries)
     if missing:
-        raise ValueError(f"{path}: missing parameter(s) {sorted(missing)}")
-    parameters = {name: _parse_parameter(name, e, "") for name, e in entries.items()}
+        fail(
+            f"{path}: parameters",
+            sorted(entries),
+            f"every floor parameter; missing {sorted(missing)}",
+        )
+    parameters = {name: _parse_parameter(name, e, "", True) for name, e in entries.items()}
+    for p in parameters.values():
+        check_plausible(p, p.value)
     presets = {}
     for preset, overrides in (raw.get("presets") or {}).items():
-        presets[preset] = {
-            name: _parse_parameter(name, e, f"preset {preset}: ")
-            for name, e in (overrides or {}).items()
-        }
-    variants = {int(k): v for k, v in raw["variants"].items()}
+        where = f"preset {preset}: "
+        if not isinstance(overrides, dict | None):
+            fail(f"{path}: presets.{preset}", overrides, "a mapping of parameter overrides")
+        presets[preset] = {}
+        for name, e in (overrides or {}).items():
+            if name not in EXPECTED_UNITS:
+                fail(
+                    f"{where}parameter",
+                    name,
+                    "a floor parameter, one of " + ", ".join(EXPECTED_UNITS),
+                )
+            q = _parse_parameter(name, e, where, False)
+            check_plausible(parameters[name], q.value, where)
+            presets[preset][name] = q
+    if not isinstance(raw["variants"], dict):
+        fail(f"{path}: variants", raw["variants"], "a mapping of variant numbers to definitions")
+    variants = dict(_parse_variant(path, k, v) for k, v in raw["variants"].items())
     return ParameterFile(parameters=parameters, variants=variants, presets=presets, path=path)
