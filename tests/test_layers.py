@@ -134,3 +134,31 @@ def test_import_floorlib_loads_no_matplotlib_optimisers_or_upper_layers():
         [sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT
     )
     assert out.stdout.strip() == "[]", out.stdout
+
+
+ALL = sorted(PKG.rglob("*.py"))
+
+
+def test_no_bare_except_exception_anywhere_in_floorlib():
+    bad = []
+    for path in ALL:
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ExceptHandler):
+                caught = node.type
+                names = caught.elts if isinstance(caught, ast.Tuple) else [caught]
+                if caught is None or any(getattr(n, "id", "") == "Exception" for n in names):
+                    bad.append(f"{path.relative_to(ROOT)}:{node.lineno}")
+    assert not bad, f"catch the errors you mean, not Exception: {bad}"
+
+
+def test_one_unit_registry_and_no_file_read_outside_the_package():
+    registries, outside = [], []
+    for path in ALL:
+        rel = path.relative_to(ROOT).as_posix()
+        source = path.read_text()
+        if "UnitRegistry(" in source and rel != "floorlib/units.py":
+            registries.append(rel)
+        if "parents[" in source and rel not in PENDING_MOVE:
+            outside.append(rel)  # Path(__file__).parents[k] reaches out of the package
+    assert not registries, f"use floorlib.units.registry(), not a new registry: {registries}"
+    assert not outside, f"read package data (importlib.resources), not the checkout: {outside}"
