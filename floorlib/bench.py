@@ -192,7 +192,7 @@ def log_ratios(amplitudes) -> np.ndarray:
     Parameters
     ----------
     amplitudes : array_like, shape (N,)
-        Successive peak amplitudes (any unit), positive and decaying, N >= 2.
+        Successive peak amplitudes [any unit], positive and decaying, N >= 2.
 
     Returns
     -------
@@ -209,7 +209,7 @@ def log_decrement(amplitudes, method: str = "regression") -> float:
     Parameters
     ----------
     amplitudes : array_like, shape (N,)
-        Successive peak amplitudes (any unit), positive and decaying, N >= 2.
+        Successive peak amplitudes [any unit], positive and decaying, N >= 2.
     method : {"regression", "mean_log", "log_mean_ratio"}
         ``"regression"``: minus the least-squares slope of ``ln A_i`` against ``i`` (uses every
         peak, least sensitive to noise); ``"mean_log"``: mean of the per-pair ``ln`` ratios, which
@@ -329,7 +329,7 @@ def stiffness_from_period(mass, period, n=1, delta=0.0, pi=np.pi) -> float:
     delta : float
         Logarithmic decrement [dimensionless], >= 0; 0 reproduces eq. 16.
     pi : float
-        The value of pi to use; only to reproduce printed arithmetic (the paper's Tables 1 and 2
+        The value of pi [-] to use; only to reproduce printed arithmetic (the paper's Tables 1 and 2
         evidently used 3.14).
 
     Returns
@@ -589,7 +589,7 @@ def free_oscillation(
     times : array_like, shape (N,)
         Times of successive peaks [s], strictly increasing, N >= 2.
     amplitudes : array_like, shape (M,)
-        Successive peak amplitudes (any unit: only ratios count), positive and decaying, M >= 2.
+        Successive peak amplitudes [any unit: only ratios count], positive and decaying, M >= 2.
         Usually ``M == N``; they may differ when a table prints more time stamps than amplitudes
         (the paper's Table 2), because the period uses only the times and the decrement only the
         amplitudes.
@@ -711,7 +711,7 @@ def find_peaks(t, a, window, min_amplitude: float = 0.0) -> Peaks:
     window : tuple of float
         ``(start, end)`` [s]; only peaks whose fitting neighbourhood lies inside count.
     min_amplitude : float
-        Peaks below this value (a noise floor) are dropped.
+        Peaks below this value [unit of ``a``] (a noise floor) are dropped.
 
     Returns
     -------
@@ -963,11 +963,11 @@ def synthetic_oscillogram(
     plate_frequency : float, optional
         Frequency of the plate transient [Hz]; default 6 times the damped frequency.
     plate_amplitude : float
-        Plate-transient amplitude relative to ``amplitude``.
+        Plate-transient amplitude relative to ``amplitude`` [-].
     plate_decay : float
         Plate-transient time constant [s].
     noise : float
-        Noise standard deviation relative to ``amplitude``, >= 0.
+        Noise standard deviation relative to ``amplitude`` [-], >= 0.
     seed : int
         Seed of the noise generator.
 
@@ -1035,7 +1035,13 @@ class Bootstrap:
     confidence: float
 
     def interval(self, name: str) -> tuple:
-        """Percentile interval ``(low, high)`` of ``samples[name]`` at ``confidence``."""
+        """Percentile interval ``(low, high)`` of ``samples[name]`` at ``confidence``.
+
+        Parameters
+        ----------
+        name : str
+            A key of ``samples`` (e.g. ``"stiffness"``).
+        """
         if name not in self.samples:
             raise ValueError(f"name must be one of {sorted(self.samples)}, got {name!r}")
         q = 50.0 * (1.0 - self.confidence)
@@ -1065,7 +1071,7 @@ def bootstrap(
     intervals : array_like, shape (P,)
         Per-pair periods [s], > 0 (``numpy.diff`` of the peak times).
     log_ratios : array_like, shape (Q,)
-        Per-pair decrements ``ln(A_i / A_(i+1))``, > 0.
+        Per-pair decrements ``ln(A_i / A_(i+1))`` [-], > 0.
     mass : float
         Oscillating mass [kg].
     n : int
@@ -1073,7 +1079,7 @@ def bootstrap(
     n_boot : int
         Number of replicates, >= 100.
     confidence : float
-        Level of the percentile intervals, in (0, 1).
+        Level of the percentile intervals [-], in (0, 1).
     seed : int
         Seed of the resampling generator.
     formula : {"exact", "eq16"}
@@ -1261,9 +1267,9 @@ def printed_agrees(printed: str, value: float, rel: float = 0.005) -> bool:
     printed : str
         The number as printed, e.g. ``"0.482"``, ``"190835"``, ``"2.6e7"``.
     value : float
-        The recomputed value, in the same unit.
+        The recomputed value [the printed number's unit].
     rel : float
-        Relative tolerance.
+        Relative tolerance [-].
 
     Returns
     -------
@@ -1287,11 +1293,11 @@ def compare_printed(quantity: str, printed: str, value: float, unit: str, rel: f
     printed : str
         The number as the paper prints it (``""`` if it prints none).
     value : float
-        The recomputed value, in ``unit``.
+        The recomputed value [``unit``].
     unit : str
         Unit of both numbers.
     rel : float
-        Relative tolerance of `printed_agrees`.
+        Relative tolerance [-] of `printed_agrees`.
 
     Returns
     -------

@@ -219,7 +219,15 @@ def weighting(name: str, f) -> np.ndarray:
 
 
 def weighting_db(name: str, f) -> np.ndarray:
-    """Weighting gain :math:`20 \\log_{10} |W(f)|` [dB]; see :func:`weighting`."""
+    """Weighting gain :math:`20 \\log_{10} |W(f)|` [dB]; see :func:`weighting`.
+
+    Parameters
+    ----------
+    name : {"Wk", "Wd"}
+        The weighting.
+    f : array_like
+        Frequencies [Hz].
+    """
     return 20.0 * np.log10(weighting(name, f))
 
 
@@ -348,7 +356,7 @@ def weighted_band_rms(band_rms, centres, name: str = "Wk", gain=None, points: in
     name : {"Wk", "Wd"}
         The weighting.
     gain : array_like, optional
-        ``|G|`` at :func:`band_frequencies` ``(centres, points)``, shape
+        ``|G|`` [-] at :func:`band_frequencies` ``(centres, points)``, shape
         ``(..., len(centres), points)``; leading axes broadcast (a grid of designs).
     points : int
         Samples per band.

@@ -143,14 +143,28 @@ class AdmissibleRange:
         return float(sum(hi - lo for lo, hi in self.intervals))
 
     def overlap(self, lo: float, hi: float) -> float:
-        """Fraction of ``[lo, hi]`` (``lo < hi``) that is admissible, 0 to 1."""
+        """Fraction of ``[lo, hi]`` (``lo < hi``) that is admissible, 0 to 1.
+
+        Parameters
+        ----------
+        lo, hi : float
+            The range [design-variable unit], ``lo < hi``.
+        """
         if not hi > lo:
             raise ValueError(f"overlap: got lo={lo!r}, hi={hi!r}, expected lo < hi")
         inside = sum(max(0.0, min(b, hi) - max(a, lo)) for a, b in self.intervals)
         return inside / (hi - lo)
 
     def describe(self, fmt: str = ".2f", unit: str = "") -> str:
-        """The intervals as text, e.g. ``"6.02-12.31 units/m^2"``, or ``"none"``."""
+        """The intervals as text, e.g. ``"6.02-12.31 units/m^2"``, or ``"none"``.
+
+        Parameters
+        ----------
+        fmt : str
+            Format of each end, e.g. ``".2f"``.
+        unit : str
+            Appended after the intervals.
+        """
         if self.empty:
             return "none"
         parts = [f"{lo:{fmt}}-{hi:{fmt}}" for lo, hi in self.intervals]
@@ -197,14 +211,14 @@ def admissible_range(
         ``resonance_fn(x) -> fr``: for design values ``x`` of shape ``(k,)`` the first
         resonance [Hz] under every operating condition, shape ``(k, ...)``.
     x_min, x_max : float
-        Search range of the design variable, ``x_min < x_max``.
+        Search range of the design variable [its unit], ``x_min < x_max``.
     bands : sequence of (float, float)
         Forbidden closed frequency bands [Hz] (see :func:`forbidden_bands`).
     n_grid : int
         Scan points (>= 2); admissible or forbidden pockets narrower than
         ``(x_max - x_min) / (n_grid - 1)`` can be missed.
     xtol : float
-        Bisection tolerance on each interval end (design-variable units), > 0.
+        Bisection tolerance on each interval end [design-variable unit], > 0.
     continuous : bool
         ``True`` (default): the conditions sample a continuous range (loads from empty to
         full, temperatures from cold to hot) over which the resonance moves continuously,

@@ -40,7 +40,13 @@ class Reduction:
 
 
 def base_acceleration(response: TimeResponse) -> np.ndarray:
-    """Base acceleration ``y0''(t) = -w^2 Y0 sin(w t)`` [m/s^2] at the response's times."""
+    """Base acceleration ``y0''(t) = -w^2 Y0 sin(w t)`` [m/s^2] at the response's times.
+
+    Parameters
+    ----------
+    response : TimeResponse
+        A response to harmonic base motion (its ``f``, ``Y0`` and ``t``).
+    """
     return -((2 * np.pi * response.f) ** 2) * response.y0
 
 
@@ -75,6 +81,13 @@ def steady_reduction(floor: Floor, f) -> np.ndarray:
 
     Returns an array of shape ``floor.shape + (len(f),)``; it holds for displacement, velocity
     and acceleration alike.
+
+    Parameters
+    ----------
+    floor : Floor
+        A chain (or a grid of designs).
+    f : array_like
+        Frequencies [Hz].
     """
     return 1.0 / np.abs(transmissibility(floor, f, output="surface"))
 
@@ -112,7 +125,8 @@ def bands(f, inside) -> list[tuple[float, float]]:
     ----------
     f : array_like, shape (nf,)
         Increasing frequencies [Hz].
-    inside : array_like of bool, shape (nf,)
+    inside : sequence of bool, shape (nf,)
+        The mask: true inside a band.
     """
     f = np.asarray(f, dtype=float)
     inside = np.asarray(inside, dtype=bool)

@@ -17,7 +17,13 @@ from .floor import Floor
 
 
 def tridiagonal(links: np.ndarray) -> np.ndarray:
-    """The symmetric tridiagonal matrix of a chain's links, shape ``links.shape + (n,)``."""
+    """The symmetric tridiagonal matrix of a chain's links, shape ``links.shape + (n,)``.
+
+    Parameters
+    ----------
+    links : numpy.ndarray
+        Link stiffnesses [N/m] or damping coefficients [N s/m], shape ``(..., n)``.
+    """
     n = links.shape[-1]
     above = np.zeros_like(links)
     above[..., :-1] = links[..., 1:]  # link i+1 above mass i (none above the top mass)
@@ -33,6 +39,11 @@ def chain_matrices(floor: Floor):
     """Return ``(M, B, C, b0, c0)`` of the equations of motion, SI units.
 
     M, B, C have shape ``floor.shape + (n, n)``; b0, c0 have shape ``floor.shape + (n,)``.
+
+    Parameters
+    ----------
+    floor : Floor
+        A chain (or a grid of designs).
     """
     n = floor.n
     M = np.zeros(floor.shape + (n, n))
@@ -51,6 +62,11 @@ def state_matrix(floor: Floor) -> np.ndarray:
     """First-order system matrix ``A`` of ``x' = A x + ...`` for ``x = (q, q')``.
 
     ``A = [[0, I], [-M^-1 C, -M^-1 B]]`` [1/s, 1/s^2]; shape ``floor.shape + (2n, 2n)``.
+
+    Parameters
+    ----------
+    floor : Floor
+        A chain (or a grid of designs).
     """
     _, B, C, _, _ = chain_matrices(floor)
     n = floor.n

@@ -39,7 +39,7 @@ def plain_log_axis(axis, subs=(1.0, 2.0, 5.0)) -> None:
     axis : matplotlib Axis
         ``ax.xaxis`` or ``ax.yaxis``, already on a log scale.
     subs : sequence of float
-        Mantissas to label.
+        Mantissas [-] to label.
     """
     from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
@@ -54,6 +54,7 @@ def format_value(value: float, unit: str = "", digits: int = 3) -> str:
     Parameters
     ----------
     value : float
+        The number [in ``unit``].
     unit : str
         Appended after a thin space (e.g. ``"N/m"``).
     digits : int
@@ -228,14 +229,19 @@ def draw_map(ax, x, y, z, levels, cmap, logy: bool = False, label_every: int = 2
     Parameters
     ----------
     ax : matplotlib Axes
+        Where to draw.
     x, y : array_like
-        Grid axes; ``z`` has shape (len(x), len(y)).
+        Grid axes [their units]; ``z`` has shape (len(x), len(y)).
     z : array_like
+        The mapped quantity [its unit].
     levels : array_like
-        Filled-contour levels; every ``label_every``-th is drawn as a labelled line.
+        Filled-contour levels [unit of ``z``]; every ``label_every``-th is drawn as a labelled line.
     cmap : str
+        A matplotlib colormap name.
     logy : bool
         Logarithmic y axis.
+    label_every : int
+        Label every ``label_every``-th level with a contour line.
 
     Returns
     -------
@@ -254,13 +260,29 @@ def draw_map(ax, x, y, z, levels, cmap, logy: bool = False, label_every: int = 2
 
 
 def light_colormap(name: str, start: float = 0.3):
-    """The colormap ``name`` without its darkest part, so black contour labels stay readable."""
+    """The colormap ``name`` without its darkest part, so black contour labels stay readable.
+
+    Parameters
+    ----------
+    name : str
+        A matplotlib colormap name.
+    start : float
+        Fraction [-] of the colormap cut off at its dark end.
+    """
     cmap = mpl.colormaps[name]
     return mpl.colors.ListedColormap(cmap(np.linspace(start, 1.0, 256)), name=f"{name}_light")
 
 
 def sci_log_axis(axis, subs=(1.0, 3.0)) -> None:
-    """Label a logarithmic axis at 1 and 3 x 10^k as ``1×10⁸``, ``3×10⁸`` (no minor labels)."""
+    """Label a logarithmic axis at 1 and 3 x 10^k as ``1×10⁸``, ``3×10⁸`` (no minor labels).
+
+    Parameters
+    ----------
+    axis : matplotlib Axis
+        ``ax.xaxis`` or ``ax.yaxis``, already on a log scale.
+    subs : sequence of float
+        Mantissas [-] to label.
+    """
     from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
     axis.set_major_locator(LogLocator(base=10, subs=subs))

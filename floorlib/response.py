@@ -65,6 +65,17 @@ def chain_ratios(m, k, b, w) -> np.ndarray:
     """Link ratios Y_i / Y_{i-1} [-] of a chain at angular frequency ``w`` [rad/s].
 
     ``m``, ``k``, ``b`` have shape ``(..., n)``; ``w`` broadcasts against ``(...)``.
+
+    Parameters
+    ----------
+    m : numpy.ndarray
+        Masses [kg].
+    k : numpy.ndarray
+        Link stiffnesses [N/m].
+    b : numpy.ndarray
+        Link damping coefficients [N s/m].
+    w : array_like
+        Angular frequency [rad/s].
     """
     w = np.asarray(w, dtype=float)[..., None]
     n = m.shape[-1]
@@ -107,7 +118,7 @@ def transmissibility(
         Return the float64 gain ``|H|`` instead of the complex ``H`` (half the memory; what
         resonance maps and comfort checks need). Equals ``np.abs`` of the complex result.
     out : ndarray, optional
-        Array to write the result into, of the result's shape, C-contiguous; complex128 or
+        Array [-] to write the result into, of the result's shape, C-contiguous; complex128 or
         complex64 (float64 or float32 with ``magnitude=True``). Lets a large grid be computed
         into reused memory, or stored in single precision (computed in double, rounded once).
     engine : {"auto", "numba", "numpy"}
@@ -174,7 +185,15 @@ def _check_out(out, shape, magnitude):
 
 
 def transmissibility_dense(floor: Floor, f) -> np.ndarray:
-    """Reference: ``Y_i/Y_0`` by a dense solve of the assembled matrices (slow, for checks)."""
+    """Reference: ``Y_i/Y_0`` by a dense solve of the assembled matrices (slow, for checks).
+
+    Parameters
+    ----------
+    floor : Floor
+        A chain (or a grid of designs).
+    f : array_like
+        Frequencies [Hz].
+    """
     f = _check_frequencies(f)
     M, B, C, b0, c0 = chain_matrices(floor)
     w = 2 * np.pi * f
@@ -200,7 +219,13 @@ class Modes:
 
 
 def modes(floor: Floor) -> Modes:
-    """Undamped natural frequencies and shapes, damped frequencies and damping ratios."""
+    """Undamped natural frequencies and shapes, damped frequencies and damping ratios.
+
+    Parameters
+    ----------
+    floor : Floor
+        A chain (or a grid of designs).
+    """
     _, _, C, _, _ = chain_matrices(floor)
     n = floor.n
     s = 1.0 / np.sqrt(floor.masses)
@@ -238,6 +263,19 @@ def resonance(
     a golden-section search then locates it to ``tol`` [Hz]. With the numba engine each design
     runs its own scan and search in compiled code (parallel over designs, no grid-sized
     temporaries); the numpy engine runs them vectorised over the grid.
+
+    Parameters
+    ----------
+    floor : Floor
+        A chain (or a grid of designs).
+    tol : float
+        Tolerance of the peak frequency [Hz], > 0.
+    window : (float, float)
+        Scan range as factors [-] of the first undamped natural frequency.
+    points : int
+        Scan points (>= 3).
+    engine : {"auto", "numba", "numpy"}
+        As for :func:`transmissibility`.
 
     Returns
     -------
@@ -300,7 +338,13 @@ def resonance(
 
 
 def modes_first_frequency(floor: Floor) -> np.ndarray:
-    """The lowest undamped natural frequency [Hz] of every design (``floor.shape``)."""
+    """The lowest undamped natural frequency [Hz] of every design (``floor.shape``).
+
+    Parameters
+    ----------
+    floor : Floor
+        A chain (or a grid of designs).
+    """
     M, _, C, _, _ = chain_matrices(floor)
     s = 1.0 / np.sqrt(floor.masses)
     lam = np.linalg.eigvalsh(C * s[..., :, None] * s[..., None, :])

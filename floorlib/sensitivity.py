@@ -64,7 +64,13 @@ class Sensitivity:
     peak0: np.ndarray
 
     def as_dict(self, output: str = "fr") -> dict[str, np.ndarray]:
-        """``{parameter: sensitivity}`` of ``output`` ("fr" or "peak")."""
+        """``{parameter: sensitivity}`` of ``output`` ("fr" or "peak").
+
+        Parameters
+        ----------
+        output : {"fr", "peak"}
+            The first resonance or the peak amplification.
+        """
         if output not in ("fr", "peak"):
             raise ValueError(f"output: {output!r} unknown; expected 'fr' or 'peak'")
         values = self.fr if output == "fr" else self.peak
@@ -184,6 +190,11 @@ def sdof_frequency(floor: Floor) -> np.ndarray:
 
     The whole chain moves as one rigid body on its bottom link (the absorbers): valid when
     the bottom link is far softer than every link above it.
+
+    Parameters
+    ----------
+    floor : Floor
+        A chain (or a grid of designs).
     """
     return np.sqrt(floor.stiffness[..., 0] / floor.masses.sum(-1)) / (2 * np.pi)
 

@@ -36,6 +36,19 @@ def output_times(floor: Floor, f, Y0, t_end, points_per_period: int) -> np.ndarr
 
     One design, ``f`` [Hz] and ``Y0`` [m] positive and finite; ``t_end`` [s] defaults to 2 s or
     20 periods, whichever is longer; ``points_per_period`` samples per excitation period.
+
+    Parameters
+    ----------
+    floor : Floor
+        A single design.
+    f : float
+        Excitation frequency [Hz].
+    Y0 : float
+        Base displacement amplitude [m].
+    t_end : float or None
+        Duration [s] (None: the default).
+    points_per_period : int
+        Output samples per excitation period.
     """
     if floor.shape != ():
         raise ValueError(f"floor: need one design, got a grid of shape {floor.shape}")
@@ -71,6 +84,10 @@ def simulate(
         Duration [s]; default 2 s or 20 periods, whichever is longer.
     points_per_period : int
         Output samples per excitation period.
+    rtol : float
+        Relative tolerance [-] of the integrator.
+    method : str
+        A :func:`scipy.integrate.solve_ivp` method (default ``"DOP853"``).
     """
     t_eval = output_times(floor, f, Y0, t_end, points_per_period)
     t_end = t_eval[-1]
@@ -113,6 +130,17 @@ def steady_amplitude(t, x, f, periods: int = 5) -> np.ndarray:
     """Amplitude of the harmonic at ``f`` [Hz] over the last ``periods`` periods.
 
     A least-squares fit of ``A sin + B cos + c`` to each column of ``x``; returns sqrt(A^2 + B^2).
+
+    Parameters
+    ----------
+    t : array_like
+        Times [s], increasing.
+    x : array_like
+        Signals [any unit], shape ``(len(t),)`` or ``(len(t), k)``.
+    f : float
+        Frequency [Hz] of the harmonic.
+    periods : int
+        Number of trailing periods fitted.
     """
     t = np.asarray(t)
     x = np.asarray(x)

@@ -86,7 +86,7 @@ def to_unit(name: str, value, expected: str, unit: str | None = None):
     name : str
         The quantity's name (for the messages).
     value : float, array_like or pint.Quantity
-        A plain number or array is taken to be in ``unit`` (default: already in ``expected``);
+        The quantity [``unit``, or ``expected`` if no unit is given]. A plain number or array is taken to be in ``unit`` (default: already in ``expected``);
         a Quantity carries its own unit. Complex values and strings are refused.
     expected : str
         The unit to convert to, e.g. ``"N/m"``.

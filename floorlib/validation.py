@@ -95,7 +95,7 @@ def real_array(name: str, value, unit: str = "") -> np.ndarray:
     name : str
         The parameter's name (for the message).
     value : float or array_like
-        Real numbers (int, float, bool arrays are not numbers here either).
+        Real numbers [``unit``] (a bool is not a number here).
     unit : str
         The expected unit, named in the message.
 
@@ -136,11 +136,11 @@ def finite_array(
     name : str
         The parameter's name (for the message).
     value : float or array_like
-        Real numbers.
+        Real numbers [``unit``].
     unit : str
         The expected unit, named in the message.
     low : float, optional
-        Lower bound.
+        Lower bound [``unit``].
     strict : bool
         ``True``: the bound is excluded (``value > low``).
 

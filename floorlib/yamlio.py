@@ -18,7 +18,15 @@ class UniqueKeyLoader(yaml.SafeLoader):
     """:class:`yaml.SafeLoader` that raises on a key repeated in one mapping."""
 
     def construct_mapping(self, node, deep=False):
-        """Build a mapping, refusing a key that appears twice (file and line in the message)."""
+        """Build a mapping, refusing a key that appears twice (file and line in the message).
+
+        Parameters
+        ----------
+        node : yaml.MappingNode
+            The mapping being built.
+        deep : bool
+            Build the values recursively (PyYAML's argument).
+        """
         seen = {}
         for key_node, _ in node.value:
             key = self.construct_object(key_node, deep=deep)
