@@ -1,6 +1,8 @@
 """Every public function and class of floorlib is documented (python-control's habit)."""
 
+import importlib
 import inspect
+import pkgutil
 
 import floorlib as fl
 
@@ -17,9 +19,10 @@ def test_every_public_name_has_a_docstring():
 
 def test_public_modules_document_their_functions():
     missing = []
-    for module in (
-        m for m in vars(fl).values() if inspect.ismodule(m) and m.__name__.startswith("floorlib")
-    ):
+    # every module of the package (submodules load lazily, so vars(fl) would miss some)
+    names = [m.name for m in pkgutil.walk_packages(fl.__path__, "floorlib.")]
+    assert {"floorlib.floor", "floorlib.paper.floor", "floorlib.book.checks"} <= set(names)
+    for module in map(importlib.import_module, names):
         for name, obj in vars(module).items():
             if (
                 name.startswith("_")
