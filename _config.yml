@@ -41,6 +41,7 @@ sphinx:
     - sphinx_exercise
   local_extensions:
     book_ext: tools   # tools/book_ext.py: cross-page glue tracked by Sphinx, failed glue shown, no thebe
+    designer_ext: tools   # tools/designer_ext.py: writes the "Design your floor" page's data from floorlib
   config:
     keep_warnings: true   # a warning also shows in the page, so tools/check_html.py sees it
     numfig: true

@@ -50,6 +50,7 @@ parts:
         sections:
           - file: build/notebooks/sensitivity
           - file: build/notebooks/performance
+      - file: book/designer
   - caption: Reproduction scorecard
     numbered: true
     chapters:

@@ -1,0 +1,429 @@
+/* "Design your floor": the interactive page of the book (book/designer.md).
+ *
+ * Reads window.floorDesignerData (written at build time by tools/export_designer.py) and
+ * window.FloorModel (floor-model.js); draws with uPlot (vendored in _static/designer/uplot).
+ * Exposes window.floorExplorer for tests: transmissibility(params, f), resonance(params), ...
+ */
+(function () {
+  "use strict";
+  const data = window.floorDesignerData;
+  const M = window.FloorModel;
+
+  // ---------------------------------------------------------------- the API for tests
+  function transmissibility(params, f) {
+    const c = M.design(data, params);
+    const one = (x) => { const r = M.chainResponse(c, x); return r.re.map((re, i) => [re, r.im[i]]); };
+    return Array.isArray(f) ? f.map(one) : one(f);
+  }
+  function resonance(params, opts) {
+    return M.resonance(M.design(data, params), Object.assign({}, data.resonance, opts || {}));
+  }
+  const api = { data, model: M, transmissibility, resonance, design: (p) => M.design(data, p) };
+  window.floorExplorer = api;
+
+  const root = document.getElementById("floor-designer");
+  if (!root || !data || !M) return;
+
+  // ---------------------------------------------------------------- controls
+  const P = data.parameters;
+  const presetValue = (preset, name) => (name in data.presets[preset].values ? data.presets[preset].values[name] : P[name].value);
+  const fmt = (x, digits) => (Number.isFinite(x) ? x.toFixed(digits) : "–");
+  const sig = (x, n) => {
+    if (!Number.isFinite(x)) return "–";
+    if (x === 0) return "0";
+    const e = Math.floor(Math.log10(Math.abs(x)));
+    if (e >= 5 || e < -3) {
+      const m = x / 10 ** e;
+      return `${m.toFixed(n - 1)}·10<sup>${e}</sup>`;
+    }
+    return x.toFixed(Math.max(0, n - 1 - e));
+  };
+  const FR_DIGITS = 2; // the displayed resonance [Hz] ...
+  // ... searched to a tolerance far below its last digit, so the display is floorlib's rounded
+  const SHOWN = Object.assign({}, data.resonance, { tol: 10 ** -(FR_DIGITS + 4) });
+
+  // name, label, kind (lin/log10), min, max, step, unit, to display value, to SI value
+  const SLIDERS = [
+    { id: "cra", label: "Absorber stiffness C<sub>ra</sub>", log: true, min: 4, max: 6, step: 0.001, unit: "N/m", show: (v) => sig(v, 3) },
+    { id: "era", label: "Absorber density E<sub>ra</sub>", min: 1, max: 25, step: 0.1, unit: "1/m²", show: (v) => fmt(v, 1) },
+    { id: "mp", label: "Passenger load m<sub>p</sub>", min: 0, max: 600, step: 5, unit: "kg/m²", show: (v) => fmt(v, 0) },
+    { id: "cam", label: "Membrane stiffness C<sub>am</sub>", log: true, min: 7, max: 9.5, step: 0.001, unit: "N/m³", show: (v) => sig(v, 3) },
+    { id: "temp", label: "Rubber temperature factor on C<sub>ra</sub>", min: data.design.cra_range[0], max: data.design.cra_range[1], step: 0.01, unit: "×", show: (v) => fmt(v, 2) },
+    { id: "d", label: "Plywood thickness d", min: 5, max: 40, step: 1, unit: "mm", show: (v) => fmt(v, 0), scale: 1e-3 },
+  ];
+  const presetOptions = Object.entries(data.presets)
+    .map(([k, p]) => `<option value="${k}">${p.label}</option>`).join("");
+  const variantOptions = Object.entries(data.variants)
+    .map(([k, v]) => `<option value="${k}"${k === "2" ? " selected" : ""}>${k}: ${v.title}</option>`).join("");
+
+  root.innerHTML = `
+  <div class="fd-grid">
+    <form class="fd-controls" onsubmit="return false" aria-label="floor design controls">
+      <label class="fd-row">Floor variant <select id="fd-variant">${variantOptions}</select></label>
+      <label class="fd-row">Absorber stiffness preset <select id="fd-preset">${presetOptions}</select></label>
+      ${SLIDERS.map((s) => `
+      <div class="fd-slider">
+        <label for="fd-${s.id}">${s.label} = <output id="fd-${s.id}-val"></output> ${s.unit}</label>
+        <input type="range" id="fd-${s.id}" min="${s.min}" max="${s.max}" step="${s.step}">
+      </div>`).join("")}
+      <p class="fd-note" id="fd-preset-note"></p>
+      <button type="button" id="fd-reset">Reset to the paper's design</button>
+    </form>
+    <div class="fd-out">
+      <p class="fd-summary" aria-live="polite">First resonance of the floor surface
+        <b><span id="fd-fr"></span> Hz</b>, peak |Y<sub>p</sub>/Y<sub>0</sub>| = <b><span id="fd-peak"></span></b></p>
+      <div class="fd-chart-head"><span>Layer AFRs |Y<sub>i</sub>/Y<sub>0</sub>|</span>
+        <label>axes <select id="fd-scale"><option value="lin">linear</option><option value="log">logarithmic</option></select></label></div>
+      <div id="fd-afr" class="fd-chart"></div>
+      <h4>At the paper's dangerous tones</h4>
+      <table class="fd-table" id="fd-tones"></table>
+      <h4>Design criteria</h4>
+      <table class="fd-table" id="fd-criteria"></table>
+      <h4>Absorber density E<sub>ra</sub></h4>
+      <div id="fd-era-strip"></div>
+      <h4>The chain in motion</h4>
+      <div class="fd-anim-head">
+        <label for="fd-anim-f">at f = <output id="fd-anim-f-val"></output> Hz</label>
+        <input type="range" id="fd-anim-f" min="0" max="2" step="0.001">
+        <button type="button" id="fd-anim-fr">at f<sub>r</sub></button>
+        <button type="button" id="fd-anim-play"></button>
+      </div>
+      <canvas id="fd-anim" class="fd-anim" height="260"></canvas>
+      <p class="fd-note">Displacements to scale (base amplitude Y<sub>0</sub> = one unit, the same for every mass),
+        slowed to one cycle per 2 s.</p>
+    </div>
+  </div>`;
+
+  const $ = (id) => document.getElementById(id);
+  const inputs = {};
+  for (const s of SLIDERS) inputs[s.id] = $(`fd-${s.id}`);
+  const exact = {}; // SI values set by a preset or reset, kept exact until the slider moves
+  const sliderValue = (s) => {
+    if (s.id in exact) return exact[s.id];
+    const x = Number(inputs[s.id].value);
+    return (s.log ? 10 ** x : x) * (s.scale || 1);
+  };
+  const setSlider = (id, si) => {
+    const s = SLIDERS.find((t) => t.id === id);
+    const x = si / (s.scale || 1);
+    exact[id] = si;
+    inputs[id].value = String(s.log ? Math.log10(x) : x);
+  };
+
+  /** The params object of the current controls (the API's format). */
+  function currentParams() {
+    const get = (id) => sliderValue(SLIDERS.find((s) => s.id === id));
+    return {
+      variant: Number($("fd-variant").value),
+      preset: $("fd-preset").value,
+      Cra: get("cra"),
+      cra_factor: get("temp"),
+      Era: get("era"),
+      mp: get("mp"),
+      Cam: get("cam"),
+      d: get("d"),
+    };
+  }
+  api.currentParams = currentParams;
+
+  function applyPreset() {
+    const preset = $("fd-preset").value;
+    setSlider("cra", presetValue(preset, "Cra"));
+    setSlider("cam", presetValue(preset, "Cam"));
+  }
+  function reset() {
+    $("fd-variant").value = "2";
+    $("fd-preset").value = "as_printed";
+    applyPreset();
+    setSlider("era", data.design.paper_design.Era);
+    setSlider("mp", data.design.paper_design.mp);
+    setSlider("temp", 1);
+    setSlider("d", P.d.value);
+    animFollow = true;
+  }
+
+  // ---------------------------------------------------------------- theme
+  const isDark = () => document.documentElement.dataset.theme === "dark";
+  function colours() {
+    const css = getComputedStyle(document.documentElement);
+    const v = (name, fallback) => (css.getPropertyValue(name) || "").trim() || fallback;
+    const dark = isDark();
+    return {
+      text: v("--pst-color-text-base", dark ? "#ced6dd" : "#222832"),
+      muted: v("--pst-color-text-muted", dark ? "#9ca4af" : "#646a73"),
+      grid: dark ? "rgba(255,255,255,0.12)" : "rgba(0,0,0,0.10)",
+      band: dark ? "rgba(255,99,71,0.16)" : "rgba(214,39,40,0.10)",
+      tone: dark ? "rgba(255,120,100,0.8)" : "rgba(214,39,40,0.7)",
+      ok: dark ? "#5fd08a" : "#1a7f37",
+      okFill: dark ? "rgba(95,208,138,0.55)" : "rgba(26,127,55,0.55)",
+      okFill2: dark ? "rgba(95,208,138,0.28)" : "rgba(26,127,55,0.25)",
+      paper: dark ? "rgba(200,200,200,0.45)" : "rgba(100,100,100,0.35)",
+      accent: dark ? "#ffb454" : "#b35900",
+      series: dark ? ["#6baed6", "#fdae6b", "#74c476", "#f77b9c", "#c5b0d5"] : ["#1f77b4", "#e6550d", "#2ca02c", "#c2185b", "#9467bd"],
+      bg: v("--pst-color-background", dark ? "#121212" : "#ffffff"),
+    };
+  }
+
+  // ---------------------------------------------------------------- the AFR chart
+  const NF = 600;
+  const freqs = M.linspace(0, 2, NF).map((x) => 10 ** x); // 1-100 Hz, log-spaced
+  let plot = null, plotKey = "", state = null;
+
+  function buildPlot(c, scale) {
+    if (plot) { plot.destroy(); plot = null; }
+    const col = colours();
+    const el = $("fd-afr");
+    const width = Math.max(280, el.clientWidth || 600);
+    const axis = { stroke: col.text, grid: { stroke: col.grid, width: 1 }, ticks: { stroke: col.grid } };
+    const log = scale === "log";
+    plot = new uPlot({
+      width,
+      height: Math.round(Math.min(340, Math.max(220, width * 0.55))),
+      scales: {
+        x: log ? { time: false, distr: 3, log: 10 } : { time: false },
+        y: log ? { distr: 3, log: 10 } : { range: (u, lo, hi) => [0, Math.max(1.05, hi * 1.05)] },
+      },
+      axes: [
+        Object.assign({ label: "frequency f [Hz]", labelSize: 20, size: 36 }, axis),
+        Object.assign({ label: "|Y_i / Y_0| [–]", labelSize: 20, size: 48 }, axis),
+      ],
+      legend: { live: true },
+      cursor: { drag: { x: false, y: false } },
+      series: [{ label: "f [Hz]", value: (u, v) => (v == null ? "–" : v.toFixed(2)) }].concat(
+        c.massNames.map((name, i) => ({
+          label: name, stroke: col.series[i % col.series.length], width: 1.6,
+          value: (u, v) => (v == null ? "–" : v.toPrecision(3)),
+        }))),
+      hooks: { draw: [(u) => drawMarks(u, col)] },
+    }, afrData(c), el);
+    plotKey = `${scale}|${c.massNames.join(",")}|${isDark()}`;
+  }
+
+  function afrData(c) {
+    const cols = c.massNames.map(() => new Float64Array(NF));
+    for (let j = 0; j < NF; j++) {
+      const r = M.chainResponse(c, freqs[j]);
+      for (let i = 0; i < cols.length; i++) cols[i][j] = Math.hypot(r.re[i], r.im[i]);
+    }
+    return [freqs].concat(cols);
+  }
+
+  function drawMarks(u, col) {
+    const ctx = u.ctx, top = u.bbox.top, h = u.bbox.height;
+    const X = (f) => u.valToPos(f, "x", true);
+    ctx.save();
+    ctx.fillStyle = col.band;
+    const [b0, b1] = data.design.numbness;
+    ctx.fillRect(X(b0), top, X(b1) - X(b0), h);
+    ctx.strokeStyle = col.tone;
+    ctx.setLineDash([4, 3]);
+    ctx.lineWidth = 1.5 * devicePixelRatio;
+    for (const t of data.design.tones) {
+      ctx.beginPath(); ctx.moveTo(X(t), top); ctx.lineTo(X(t), top + h); ctx.stroke();
+    }
+    if (state && Number.isFinite(state.res.fr)) {
+      ctx.setLineDash([]);
+      ctx.fillStyle = col.accent;
+      const x = X(state.res.fr), y = u.valToPos(state.res.peak, "y", true);
+      ctx.beginPath(); ctx.arc(x, y, 4 * devicePixelRatio, 0, 2 * Math.PI); ctx.fill();
+    }
+    ctx.restore();
+  }
+
+  // ---------------------------------------------------------------- tones and criteria
+  const gainAt = (c, f) => M.surfaceGain(c, f);
+  const tick = (ok) => (ok ? '<span class="fd-pass">✓ pass</span>' : '<span class="fd-fail">✗ fail</span>');
+
+  function tonesTable(c) {
+    const Y0 = data.comfort.Y0, wk = data.comfort.Wk;
+    let rows = "";
+    for (const f of data.design.tones) {
+      const T = gainAt(c, f);
+      const base = M.weighting(wk, f) * M.harmonicRms(Y0, f);
+      const floor = base * T;
+      rows += `<tr><td>${f} Hz</td><td class="fd-num" id="fd-T-${String(f).replace(".", "p")}">${T.toPrecision(3)}</td>
+        <td class="fd-num">${floor.toPrecision(3)}</td><td class="fd-num">${base.toPrecision(3)}</td>
+        <td>${M.reaction(data.comfort.scale, floor)}</td></tr>`;
+    }
+    return `<thead><tr><th>tone</th><th>|Y<sub>p</sub>/Y<sub>0</sub>|</th><th>a<sub>w</sub> floor</th><th>a<sub>w</sub> base</th><th>ISO 2631-1 reaction</th></tr></thead>
+      <tbody>${rows}</tbody>
+      <caption>Wk-weighted r.m.s. acceleration [m/s²] for a harmonic base motion of amplitude Y<sub>0</sub> = ${Y0 * 1e3} mm (the paper's).</caption>`;
+  }
+
+  function criteria(params, c, res) {
+    const D = data.design;
+    const withP = (extra) => M.design(data, Object.assign({}, params, extra));
+    const frAt = (extra) => M.resonance(withP(extra), data.resonance).fr;
+    // resonance avoidance (floorlib.design, the comfort chapter): the chapter's load samples
+    const frLoads = D.loads.map((mp) => frAt({ mp }));
+    const frAll = [];
+    for (const t of D.temperatures) for (const mp of D.loads) frAll.push(frAt({ mp, cra_factor: t }));
+    // isolation: |Y_p/Y_0| <= 1 at the tones, every load and temperature (sampled finely)
+    const loadsFine = M.linspace(D.mp_range[0], D.mp_range[1], 36);
+    const tempsFine = M.linspace(D.cra_range[0], D.cra_range[1], 8);
+    const worst = (designs) => {
+      let w = { T: -Infinity, f: NaN };
+      for (const d of designs) for (const f of D.tones) { const T = gainAt(d, f); if (T > w.T) w = { T, f }; }
+      return w;
+    };
+    const isoHere = worst([c]);
+    const isoLoads = worst(loadsFine.map((mp) => withP({ mp })));
+    const allDesigns = [];
+    for (const t of tempsFine) for (const mp of loadsFine) allDesigns.push(withP({ mp, cra_factor: t }));
+    const isoAll = worst(allDesigns);
+    const isoCell = (w) => `${tick(w.T <= 1)} <small>max ${w.T.toPrecision(3)} at ${w.f} Hz</small>`;
+    const env = (frs) => `<small>f<sub>r</sub> ${fmt(Math.min(...frs), 1)}–${fmt(Math.max(...frs), 1)} Hz</small>`;
+    const bands = D.bands.map(([a, b]) => `${a}–${b}`).join(", ");
+    return {
+      html: `<thead><tr><th>criterion</th><th>this load and rubber</th><th>loads ${D.mp_range[0]}–${D.mp_range[1]} kg/m²</th>
+        <th>and rubber ×${D.cra_range[0]}–${D.cra_range[1]}</th></tr></thead><tbody>
+        <tr><th scope="row">resonance avoidance: f<sub>r</sub> outside ${bands} Hz</th>
+          <td id="fd-crit-res-here">${tick(!M.inBands(res.fr, D.bands))}</td>
+          <td id="fd-crit-res-loads">${tick(M.avoidsBands(frLoads, D.bands))} ${env(frLoads)}</td>
+          <td id="fd-crit-res-all">${tick(M.avoidsBands(frAll, D.bands))} ${env(frAll)}</td></tr>
+        <tr><th scope="row">isolation: |Y<sub>p</sub>/Y<sub>0</sub>| ≤ 1 at ${D.tones.join(" and ")} Hz</th>
+          <td id="fd-crit-iso-here">${isoCell(isoHere)}</td>
+          <td id="fd-crit-iso-loads">${isoCell(isoLoads)}</td>
+          <td id="fd-crit-iso-all">${isoCell(isoAll)}</td></tr></tbody>`,
+    };
+  }
+
+  function eraStrip(params) {
+    const col = colours(), D = data.design;
+    const s = SLIDERS.find((t) => t.id === "era");
+    const W = Math.max(300, Math.round($("fd-era-strip").clientWidth || 600)), x0 = 12, x1 = W - 12;
+    const X = (e) => x0 + ((e - s.min) / (s.max - s.min)) * (x1 - x0);
+    const rec = D.recommended[String(params.variant)][params.preset];
+    const bar = (intervals, y, fill) => intervals.map(([a, b]) =>
+      `<rect x="${X(a)}" y="${y}" width="${Math.max(1, X(b) - X(a))}" height="10" fill="${fill}"/>`).join("");
+    let ticks = "";
+    for (let e = 1; e <= 25; e += 1) {
+      const major = e % 4 === 0 || e === 1;
+      ticks += `<line x1="${X(e)}" x2="${X(e)}" y1="92" y2="${major ? 98 : 95}" stroke="${col.muted}"/>`;
+      if (major) ticks += `<text x="${X(e)}" y="110" text-anchor="middle">${e}</text>`;
+    }
+    const none = (iv) => (iv.length ? "" : " (none)");
+    const pd = D.paper_design;
+    const [r0, r1] = D.paper_recommendation;
+    return `<svg viewBox="0 0 ${W} 118" class="fd-strip" role="img" aria-label="absorber density scale">
+      <style>text{font-size:13px;fill:${col.text}}</style>
+      <text x="${x0}" y="12">book: resonance avoidance, all loads${none(rec.loads)} (searched ${D.era_search[0]}–${D.era_search[1]})</text>
+      ${bar(rec.loads, 16, col.okFill)}
+      <text x="${x0}" y="42">book: all loads and rubber temperatures${none(rec.loads_and_temperatures)}</text>
+      ${bar(rec.loads_and_temperatures, 46, col.okFill2)}
+      <text x="${x0}" y="72">paper's recommendation ${r0}–${r1}</text>
+      ${bar([[r0, r1]], 76, col.paper)}
+      <line x1="${x0}" x2="${x1}" y1="92" y2="92" stroke="${col.muted}"/>${ticks}
+      <path d="M ${X(pd.Era)} 92 l -5 -8 h 10 z" fill="${col.text}"><title>paper's design (Era = ${pd.Era})</title></path>
+      <line id="fd-era-marker" x1="${X(params.Era)}" x2="${X(params.Era)}" y1="14" y2="92" stroke="${col.accent}" stroke-width="2.5"/>
+    </svg>`;
+  }
+
+  // ---------------------------------------------------------------- animation
+  let animFollow = true, animPlaying = !window.matchMedia("(prefers-reduced-motion: reduce)").matches;
+  let animVisible = true, animStart = performance.now();
+  const animF = () => 10 ** Number($("fd-anim-f").value);
+
+  function drawChain(now) {
+    const cv = $("fd-anim");
+    if (!state) return;
+    const dpr = window.devicePixelRatio || 1;
+    const cssW = cv.clientWidth || 400, cssH = 260;
+    if (cv.width !== Math.round(cssW * dpr)) { cv.width = Math.round(cssW * dpr); cv.height = Math.round(cssH * dpr); }
+    const ctx = cv.getContext("2d"), col = colours();
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.clearRect(0, 0, cssW, cssH);
+    const c = state.c, f = animF();
+    const r = M.chainResponse(c, f), n = c.m.length;
+    const amp = [1].concat(r.re.map((re, i) => Math.hypot(re, r.im[i])));
+    const re = [1].concat(r.re), im = [0].concat(r.im);
+    const levels = n + 1, gap = (cssH - 30) / levels;
+    const unit = (0.32 * gap) / Math.max(...amp); // px per Y0, the same for every mass
+    const phase = (2 * Math.PI * (now - animStart)) / 2000;
+    const y = (i) => cssH - 18 - i * gap - unit * (re[i] * Math.cos(phase) - im[i] * Math.sin(phase));
+    const bw = Math.min(160, cssW * 0.38), xc = cssW * 0.32;
+    ctx.font = "12px sans-serif";
+    ctx.lineWidth = 1.4;
+    for (let i = 1; i < levels; i++) { // springs
+      const ya = y(i - 1) - 6, yb = y(i) + 8, k = 8;
+      ctx.strokeStyle = col.muted;
+      ctx.beginPath(); ctx.moveTo(xc, ya);
+      for (let s = 1; s < k; s++) ctx.lineTo(xc + (s % 2 ? 8 : -8), ya + ((yb - ya) * s) / k);
+      ctx.lineTo(xc, yb); ctx.stroke();
+    }
+    for (let i = 0; i < levels; i++) {
+      const yy = y(i);
+      ctx.fillStyle = i === 0 ? col.muted : col.series[(i - 1) % col.series.length];
+      ctx.fillRect(xc - bw / 2, yy - 6, bw, i === 0 ? 6 : 14);
+      ctx.fillStyle = col.text;
+      const name = i === 0 ? "car base" : c.massNames[i - 1];
+      ctx.fillText(`${name}  |Y/Y₀| = ${amp[i].toPrecision(3)}`, xc + bw / 2 + 10, yy + 4);
+    }
+  }
+  function loop(now) {
+    if (animPlaying && animVisible) drawChain(now);
+    requestAnimationFrame(loop);
+  }
+
+  // ---------------------------------------------------------------- update
+  let pending = false;
+  function schedule() {
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(() => { pending = false; update(); });
+  }
+
+  function update() {
+    const params = currentParams();
+    for (const s of SLIDERS) $(`fd-${s.id}-val`).innerHTML = s.show(sliderValue(s) / (s.scale || 1));
+    const c = M.design(data, params);
+    const res = M.resonance(c, SHOWN);
+    state = { params, c, res };
+    $("fd-fr").textContent = fmt(res.fr, FR_DIGITS);
+    $("fd-peak").textContent = Number.isFinite(res.peak) ? res.peak.toPrecision(3) : "–";
+    const scale = $("fd-scale").value;
+    if (!plot || plotKey !== `${scale}|${c.massNames.join(",")}|${isDark()}`) buildPlot(c, scale);
+    else plot.setData(afrData(c));
+    $("fd-tones").innerHTML = tonesTable(c);
+    $("fd-criteria").innerHTML = criteria(params, c, res).html;
+    $("fd-era-strip").innerHTML = eraStrip(params);
+    const preset = params.preset;
+    const modified = ["Cra", "Cam"].filter((k) => Math.abs(params[k] / presetValue(preset, k) - 1) > 1e-3)
+      .concat(Math.abs(params.d / P.d.value - 1) > 1e-9 ? ["d"] : [])
+      .concat(Math.abs(params.cra_factor - 1) > 1e-9 ? ["rubber factor"] : []);
+    $("fd-preset-note").innerHTML = modified.length
+      ? `Changed from the preset: ${modified.join(", ")}. The book's E<sub>ra</sub> intervals below are for the preset's values.`
+      : `The preset's values (${data.presets[preset].label}).`;
+    if (animFollow && Number.isFinite(res.fr)) $("fd-anim-f").value = String(Math.log10(Math.min(100, Math.max(1, res.fr))));
+    $("fd-anim-f-val").textContent = fmt(animF(), 2);
+    $("fd-anim-play").textContent = animPlaying ? "pause" : "play";
+    drawChain(performance.now());
+    api.updates = (api.updates || 0) + 1;
+  }
+
+  // ---------------------------------------------------------------- wiring
+  reset();
+  $("fd-preset").addEventListener("input", () => { applyPreset(); schedule(); });
+  $("fd-variant").addEventListener("input", schedule);
+  $("fd-scale").addEventListener("input", schedule);
+  for (const s of SLIDERS) inputs[s.id].addEventListener("input", () => { delete exact[s.id]; schedule(); });
+  $("fd-reset").addEventListener("click", () => { reset(); schedule(); });
+  $("fd-anim-f").addEventListener("input", () => { animFollow = false; schedule(); });
+  $("fd-anim-fr").addEventListener("click", () => { animFollow = true; schedule(); });
+  $("fd-anim-play").addEventListener("click", () => { animPlaying = !animPlaying; schedule(); });
+  if ("IntersectionObserver" in window) {
+    new IntersectionObserver((es) => { animVisible = es[0].isIntersecting; }).observe($("fd-anim"));
+  }
+  if ("ResizeObserver" in window) {
+    let lastW = 0;
+    new ResizeObserver(() => {
+      const w = $("fd-afr").clientWidth;
+      if (plot && Math.abs(w - lastW) > 2) { lastW = w; plotKey = ""; schedule(); }
+    }).observe(root);
+  }
+  new MutationObserver(() => { plotKey = ""; schedule(); })
+    .observe(document.documentElement, { attributes: true, attributeFilter: ["data-theme"] });
+  update();
+  requestAnimationFrame(loop);
+  api.ready = true;
+})();

@@ -1,0 +1,473 @@
+"""The "Design your floor" page: its in-browser solver against floorlib, in headless Chromium.
+
+The page's JavaScript (``_static/designer/``) and the data ``tools/export_designer.py`` writes
+are served from a temporary directory on 127.0.0.1 with the page's own HTML block (taken
+from ``book/designer.md``), and driven over the DevTools protocol with
+``tools/check_html.py``'s browser driver. No full book build is needed.
+
+Tolerances, chosen before the results were seen:
+- transmissibility: relative difference <= 1e-9 on every layer and frequency (the issue's
+  figure): both sides evaluate the same recurrence in double precision (rounding ~1e-15);
+  a wrong formula, parameter or power shows as >= 1e-6.
+- first resonance with floorlib's default search (tol = 1e-4 Hz): the golden-section result
+  lies within tol/2 of the peak on each side, so the two differ by at most tol.
+- the displayed resonance is compared with floorlib's (searched to 1e-9 Hz) rounded to the
+  digits shown.
+
+Chromium is Debian's ``chromium`` (CI installs it); when it is missing the tests FAIL with a
+message saying how to install it, they do not skip.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import importlib.util
+import json
+import re
+import shutil
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import floorlib as fl
+
+REPO = Path(__file__).resolve().parents[1]
+STATIC = REPO / "_static" / "designer"
+
+
+def _load(name: str, path: Path):
+    spec = importlib.util.spec_from_file_location(name, path)
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules[name] = mod
+    spec.loader.exec_module(mod)
+    return mod
+
+
+ch = _load("check_html", REPO / "tools" / "check_html.py")
+export = _load("export_designer", REPO / "tools" / "export_designer.py")
+
+N_DESIGNS = 60
+SEED = 20261214
+
+
+def page_block() -> str:
+    """The raw HTML block of book/designer.md, with its paths made relative to the harness."""
+    text = (REPO / "book" / "designer.md").read_text()
+    m = re.search(r"```\{raw\} html\n(.*?)\n```", text, re.S)
+    assert m, "book/designer.md has no {raw} html block"
+    return m.group(1).replace("../_static/designer/", "./")
+
+
+@pytest.fixture(scope="module")
+def harness(tmp_path_factory):
+    root = tmp_path_factory.mktemp("designer")
+    for item in STATIC.iterdir():
+        if item.is_dir():
+            shutil.copytree(item, root / item.name)
+        else:
+            shutil.copy2(item, root / item.name)
+    export.write(root, figure=False)
+    (root / "index.html").write_text(
+        "<!DOCTYPE html><html><head><meta charset='utf-8'>"
+        "<meta name='viewport' content='width=device-width, initial-scale=1'>"
+        f"<title>designer</title></head><body><main>{page_block()}</main></body></html>"
+    )
+    data = json.loads(
+        (root / export.DATA_FILE).read_text().split("=", 1)[1].strip().removesuffix(";")
+    )
+    return root, data
+
+
+class Page:
+    """One headless Chromium on the harness page."""
+
+    def __init__(self, root: Path):
+        try:
+            binary = ch.find_chromium(install=False)
+        except RuntimeError:
+            pytest.fail(
+                "chromium not found: the designer tests need Debian's chromium "
+                "(apt-get install chromium, or set $CHROMIUM); CI installs it",
+                pytrace=False,
+            )
+        self.loop = asyncio.new_event_loop()
+        self.server, self.origin = ch.serve(root)
+        self.browser = ch.Browser(binary)
+        self.run(self._open())
+
+    def run(self, coro):
+        return self.loop.run_until_complete(coro)
+
+    async def _open(self):
+        b = self.browser
+        await b.connect()
+        for domain in ("Page", "Network", "Runtime"):
+            await b.send(f"{domain}.enable")
+        await b.send("Network.setCacheDisabled", cacheDisabled=True)
+        await self.navigate()
+
+    async def navigate(self):
+        b = self.browser
+        b.events.clear()
+        loaded = b.expect("Page.loadEventFired")
+        await b.send("Page.navigate", url=f"{self.origin}/index.html")
+        await asyncio.wait_for(loaded, 30)
+        await self._eval(
+            "new Promise(r => { const t = () => (window.floorExplorer && "
+            "floorExplorer.ready) ? r(true) : setTimeout(t, 20); t(); })"
+        )
+
+    async def _eval(self, expr: str):
+        res = await self.browser.send(
+            "Runtime.evaluate", expression=expr, awaitPromise=True, returnByValue=True
+        )
+        if "exceptionDetails" in res:
+            d = res["exceptionDetails"]
+            raise AssertionError(
+                f"JavaScript error: {d.get('exception', {}).get('description', d)}"
+            )
+        return res["result"].get("value")
+
+    def js(self, expr: str):
+        """Evaluate an expression whose value is JSON-serialisable; return it decoded."""
+        text = self.run(self._eval(f"Promise.resolve({expr}).then(v => JSON.stringify(v))"))
+        return json.loads(text) if text is not None else None
+
+    def frame(self):
+        self.js("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(() => r(1))))")
+
+    def close(self):
+        self.browser.close()
+        self.server.shutdown()
+        self.loop.close()
+
+
+@pytest.fixture(scope="module")
+def page(harness):
+    p = Page(harness[0])
+    yield p
+    p.close()
+
+
+def floorlib_floor(params: dict):
+    """The floorlib floor of a page design (the page's params format)."""
+    return fl.paper_floor(
+        variant=params["variant"],
+        preset=params["preset"],
+        Cra=params["Cra"] * params["cra_factor"],
+        Era=params["Era"],
+        mp=params["mp"],
+        Cam=params["Cam"],
+        d=params["d"],
+    )
+
+
+def random_designs(data: dict) -> list[dict]:
+    """Seeded designs over the page's control ranges, both variants, every preset."""
+    rng = np.random.default_rng(SEED)
+    presets = sorted(data["presets"])
+    lo_t, hi_t = data["design"]["cra_range"]
+    designs = []
+    for i in range(N_DESIGNS):
+        designs.append(
+            {
+                "variant": 1 + i % 2,
+                "preset": presets[(i // 2) % len(presets)],
+                "Cra": float(10 ** rng.uniform(4, 6)),
+                "cra_factor": float(rng.uniform(lo_t, hi_t)),
+                "Era": float(rng.uniform(1, 25)),
+                "mp": float(rng.uniform(0, 600)),
+                "Cam": float(10 ** rng.uniform(7, 9.5)),
+                "d": float(rng.uniform(5e-3, 40e-3)),
+            }
+        )
+    return designs
+
+
+FREQS = np.concatenate([[0.0, 0.3], np.geomspace(1.0, 100.0, 200), [150.0, 400.0]])
+
+
+def test_transmissibility_matches_floorlib(page, harness):
+    designs = random_designs(harness[1])
+    got = page.js(
+        f"{json.dumps(designs)}.map(p => floorExplorer.transmissibility(p, {json.dumps(FREQS.tolist())}))"
+    )
+    for params, h in zip(designs, got, strict=True):
+        h = np.asarray(h)
+        H_js = h[..., 0] + 1j * h[..., 1]
+        H = fl.transmissibility(floorlib_floor(params), FREQS)
+        assert H_js.shape == H.shape, params
+        rel = np.abs(H_js - H) / np.abs(H)
+        assert rel.max() <= 1e-9, (params, float(rel.max()))
+
+
+def test_empty_car_is_the_chain_without_its_load(page):
+    """mp = 0 (the slider's low end): floorlib cannot build it, but a massless top node passes
+    the motion of the mass below unchanged, so the page must equal floorlib's shorter chain."""
+    for variant in (1, 2):
+        floor = fl.paper_floor(variant=variant)
+        short = fl.chain(floor.masses[:-1], floor.stiffness[:-1], floor.damping[:-1])
+        H = fl.transmissibility(short, FREQS)
+        h = np.asarray(
+            page.js(
+                f"floorExplorer.transmissibility({{variant: {variant}, mp: 0}}, {json.dumps(FREQS.tolist())})"
+            )
+        )
+        H_js = h[..., 0] + 1j * h[..., 1]
+        assert np.abs(H_js[:, :-1] - H).max() <= 1e-9 * np.abs(H).max()
+        assert np.array_equal(H_js[:, -1], H_js[:, -2])
+        fr, _ = fl.resonance(short, tol=1e-9)
+        got = page.js(f"floorExplorer.resonance({{variant: {variant}, mp: 0}}, {{tol: 1e-9}}).fr")
+        assert abs(got - float(fr)) <= 1e-6
+
+
+def test_resonance_matches_floorlib(page, harness):
+    designs = random_designs(harness[1])
+    tol = harness[1]["resonance"]["tol"]
+    got = page.js(f"{json.dumps(designs)}.map(p => floorExplorer.resonance(p))")
+    fine = page.js(f"{json.dumps(designs)}.map(p => floorExplorer.resonance(p, {{tol: 1e-9}}))")
+    for params, r, r_fine in zip(designs, got, fine, strict=True):
+        floor = floorlib_floor(params)
+        fr, peak = (float(v) for v in fl.resonance(floor))
+        assert abs(r["fr"] - fr) <= tol, (params, r, fr)
+        assert abs(r["peak"] / peak - 1) <= 1e-6, (params, r, peak)
+        # searched to 1e-9 Hz both land where the gain is within rounding of its maximum:
+        # |g(fr + x) - g(fr)| ~ |g''| x^2 / 2 < a few eps g, i.e. |x| < sqrt(2 eps g / |g''|)
+        # per search (the first check failed at 1e-7 on a broad peak, which this explains)
+        fr9, peak9 = (float(v) for v in fl.resonance(floor, tol=1e-9))
+        h = 1e-3 * fr9
+        g = np.abs(fl.transmissibility(floor, [fr9 - h, fr9, fr9 + h], output="surface"))
+        curvature = abs(g[0] - 2 * g[1] + g[2]) / h**2
+        limit = 2 * np.sqrt(2 * 4 * np.finfo(float).eps * g[1] / curvature) + 2e-9
+        assert abs(r_fine["fr"] - fr9) <= limit, (params, r_fine, fr9, limit)
+        assert abs(r_fine["peak"] / peak9 - 1) <= 1e-12, (params, r_fine, peak9)
+
+
+def test_wk_weighting_matches_floorlib(page, harness):
+    f = np.geomspace(0.1, 400.0, 60)
+    got = np.asarray(
+        page.js(
+            f"{json.dumps(f.tolist())}.map(x => FloorModel.weighting(floorDesignerData.comfort.Wk, x))"
+        )
+    )
+    assert np.allclose(got, fl.comfort.weighting("Wk", f), rtol=1e-12, atol=0)
+
+
+def test_bad_input_names_the_field(page):
+    msg = page.js(
+        "(() => { try { floorExplorer.resonance({variant: 3}); } catch (e) { return e.message; } })()"
+    )
+    assert msg.startswith("variant = 3: expected one of 1, 2"), msg
+    msg = page.js(
+        "(() => { try { floorExplorer.resonance({Era: -1}); } catch (e) { return e.message; } })()"
+    )
+    assert msg.startswith("Era = -1: expected"), msg
+    msg = page.js(
+        "(() => { try { floorExplorer.resonance({preset: 'x'}); } catch (e) { return e.message; } })()"
+    )
+    assert msg.startswith("preset = x: expected one of"), msg
+
+
+# ----------------------------------------------------------------------------- the controls
+
+
+def set_control(page, control: str, value) -> None:
+    page.js(
+        f"(() => {{ const el = document.getElementById('fd-{control}'); el.value = {json.dumps(str(value))};"
+        " el.dispatchEvent(new Event('input', {bubbles: true})); return el.value; })()"
+    )
+    page.frame()
+
+
+def displayed(page) -> tuple[str, dict]:
+    return page.js("document.getElementById('fd-fr').textContent"), page.js(
+        "floorExplorer.currentParams()"
+    )
+
+
+def reference_text(params: dict) -> str:
+    fr, _ = fl.resonance(floorlib_floor(params), tol=1e-9)
+    return f"{float(fr):.2f}"
+
+
+def test_each_control_moves_the_displayed_resonance_as_floorlib(page):
+    page.js("document.getElementById('fd-reset').click()")
+    page.frame()
+    text, params = displayed(page)
+    assert text == reference_text(params)
+    moves = [
+        ("variant", "1"),
+        ("preset", "bench_corrected"),
+        ("cra", "5.2"),  # log10 of N/m
+        ("era", "12.3"),
+        ("mp", "415"),
+        ("cam", "8.7"),  # log10 of N/m^3
+        ("temp", "1.23"),
+        ("d", "31"),  # mm
+        ("variant", "2"),
+        ("scale", "log"),
+    ]
+    previous = text
+    for control, value in moves:
+        set_control(page, control, value)
+        text, params = displayed(page)
+        assert text == reference_text(params), (control, value, params)
+        if control != "scale":  # the axis toggle does not change the floor
+            assert text != previous, f"moving {control} did not change the displayed resonance"
+        previous = text
+    # the tones table shows floorlib's |Y_p/Y_0| to its three digits
+    floor = floorlib_floor(params)
+    for f, cell in ((7.5, "fd-T-7p5"), (38.0, "fd-T-38")):
+        shown = float(page.js(f"document.getElementById('{cell}').textContent"))
+        T = float(np.abs(fl.transmissibility(floor, [f], output="surface"))[0])
+        assert abs(shown / T - 1) <= 5e-3, (f, shown, T)
+
+
+def test_era_4_to_20_at_mp_150(page):
+    """The paper's Era 4 -> 20 move (section 6) at mp = 150, as fl.resonance computes it."""
+    page.js("document.getElementById('fd-reset').click()")
+    page.frame()
+    set_control(page, "mp", "150")
+    shown = {}
+    for era in ("4", "20"):
+        set_control(page, "era", era)
+        shown[era], params = displayed(page)
+        assert params["Era"] == float(era) and params["mp"] == 150.0
+    fr, _ = fl.resonance(fl.paper_floor(variant=2, Era=np.array([4.0, 20.0]), mp=150.0), tol=1e-9)
+    assert shown == {"4": f"{fr[0]:.2f}", "20": f"{fr[1]:.2f}"}
+    assert float(shown["20"]) > 2 * float(shown["4"])  # the move more than doubles it
+
+
+def criteria_cells(page) -> dict:
+    ids = ["res-here", "res-loads", "res-all", "iso-here", "iso-loads", "iso-all"]
+    return {k: page.js(f"document.getElementById('fd-crit-{k}').textContent") for k in ids}
+
+
+def test_resonance_criterion_follows_floorlib_admissible_range(page, harness):
+    """Inside floorlib's admissible Era interval the page says pass for all loads; outside, fail."""
+    data = harness[1]
+    for preset in sorted(data["presets"]):
+        (lo, hi), *_ = data["design"]["recommended"]["2"][preset]["loads"]
+        page.js("document.getElementById('fd-reset').click()")
+        page.frame()
+        set_control(page, "preset", preset)
+        for era, ok in ((0.5 * (lo + hi), True), (hi + 1.0, False)):
+            set_control(page, "era", f"{era:.1f}")
+            cells = criteria_cells(page)
+            assert cells["res-loads"].startswith("✓" if ok else "✗"), (preset, era, cells)
+
+
+def test_isolation_criterion_against_floorlib(page, harness):
+    d = harness[1]["design"]
+    loads = np.linspace(*d["mp_range"], 36)
+    temps = np.linspace(*d["cra_range"], 8)
+    page.js("document.getElementById('fd-reset').click()")
+    page.frame()
+    for era in ("4", "20"):
+        set_control(page, "era", era)
+        cells = criteria_cells(page)
+        params = page.js("floorExplorer.currentParams()")
+        floor = fl.paper_floor(
+            variant=params["variant"],
+            preset=params["preset"],
+            Era=params["Era"],
+            Cra=params["Cra"] * temps[:, None],
+            mp=loads[None, :],
+        )
+        T = np.abs(fl.transmissibility(floor, d["tones"], output="surface"))
+        worst = float(T.max())
+        shown = float(re.search(r"max ([0-9.]+)", cells["iso-all"]).group(1))
+        assert cells["iso-all"].startswith("✓" if worst <= 1 else "✗"), (era, cells, worst)
+        assert abs(shown / worst - 1) <= 5e-3, (era, shown, worst)
+
+
+def test_page_is_clean_and_fits_400px(page):
+    b = page.browser
+    page.run(
+        b.send(
+            "Emulation.setDeviceMetricsOverride",
+            width=400,
+            height=900,
+            deviceScaleFactor=1,
+            mobile=True,
+        )
+    )
+    try:
+        page.run(page.navigate())
+        page.frame()
+        over = page.js(
+            "(() => { const r = document.getElementById('floor-designer');"
+            " return [document.documentElement.scrollWidth, r.scrollWidth, r.clientWidth]; })()"
+        )
+        assert over[0] <= 400 and over[1] <= over[2] + 1, f"page overflows at 400 px: {over}"
+    finally:
+        page.run(b.send("Emulation.clearDeviceMetricsOverride"))
+    problems = []
+    for ev in b.events:
+        m, p = ev.get("method"), ev.get("params", {})
+        if m == "Runtime.exceptionThrown":
+            problems.append(p["exceptionDetails"].get("exception", {}).get("description", "?"))
+        if m == "Network.requestWillBeSent":
+            url = p["request"]["url"]
+            if not url.startswith(page.origin + "/") and not url.startswith(ch.LOCAL_SCHEMES):
+                problems.append(f"non-local request {url}")
+        if m == "Network.responseReceived" and p["response"]["status"] >= 400:
+            if not p["response"]["url"].endswith("/favicon.ico"):
+                problems.append(f"HTTP {p['response']['status']} {p['response']['url']}")
+    assert not problems
+
+
+# ----------------------------------------------------------------------------- the export
+
+
+def test_export_rebuilds_paper_floor(harness):
+    """The exported products of powers give fl.paper_floor's chain at random parameters."""
+    data = harness[1]
+    rng = np.random.default_rng(SEED)
+    base = {k: v["value"] for k, v in data["parameters"].items()}
+    for variant, spec in data["variants"].items():
+        for _ in range(5):
+            p = {k: v * float(rng.uniform(0.3, 3.0)) for k, v in base.items()}
+            floor = fl.paper_floor(variant=int(variant), **p)
+
+            def value(term, p=p):
+                return term["coef"] * np.prod([p[n] ** e for n, e in term["powers"].items()])
+
+            assert np.allclose([value(t) for t in spec["masses"]], floor.masses, rtol=1e-13)
+            assert np.allclose(
+                [value(t["stiffness"]) for t in spec["links"]], floor.stiffness, rtol=1e-13
+            )
+            assert np.allclose(
+                [value(t["damping"]) for t in spec["links"]], floor.damping, rtol=1e-13
+            )
+
+
+def test_export_refuses_a_formula_that_is_not_a_product():
+    class Sum:  # a "floor" whose one mass is a sum of two parameters
+        def paper_floor(self, variant, **p):
+            class F:
+                masses = np.array([p["x"] + p["y"]])
+                stiffness = np.array([p["x"]])
+                damping = np.array([p["y"]])
+
+            return F()
+
+    with pytest.raises(ValueError, match="does not scale as a power of x"):
+        export.monomials(Sum(), 1, {"x": 1.0, "y": 2.0})
+
+
+def test_export_intervals_are_the_comfort_chapters(harness):
+    """The page's admissible intervals are fl.design.admissible_range under the chapter's settings."""
+    s = export.notebook_parameters()
+    d = harness[1]["design"]
+    assert d["loads"] == list(np.linspace(s["mp_min"], s["mp_max"], s["n_loads"]))
+    bands = fl.design.forbidden_bands(
+        fl.design.DANGEROUS_TONES, s["band_halfwidth"], [fl.design.NUMBNESS_BAND]
+    )
+    assert d["bands"] == [list(b) for b in bands]
+    fn = fl.design.floor_resonance_fn(2, mp=d["loads"], preset="bench_corrected")
+    for lo, hi in d["recommended"]["2"]["bench_corrected"]["loads"]:
+        fr = fn(np.array([0.5 * (lo + hi)]))
+        assert not fl.design.in_bands(fr, bands).any()

@@ -1,0 +1,34 @@
+"""Sphinx extension: write the "Design your floor" page's data into the HTML output.
+
+Loaded through ``sphinx: local_extensions`` in ``_config.yml``. When an HTML build has
+finished, ``tools/export_designer.py`` writes ``_static/designer/designer-data.js`` (the
+floor, the criteria and the book's admissible intervals, exported from floorlib) and the
+page's no-JavaScript figure into the output, next to the page's scripts that
+``html_static_path`` copied there.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from sphinx.application import Sphinx
+from sphinx.util import logging
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import export_designer  # noqa: E402
+
+logger = logging.getLogger(__name__)
+
+
+def _write_designer_data(app: Sphinx, exception: Exception | None) -> None:
+    if exception is not None or app.builder.format != "html":
+        return
+    outdir = Path(app.outdir) / "_static" / "designer"
+    target = export_designer.write(outdir, repo=Path(app.srcdir))
+    logger.info(f"designer: wrote {target.relative_to(app.outdir)}")
+
+
+def setup(app: Sphinx) -> dict:
+    app.connect("build-finished", _write_designer_data)
+    return {"parallel_read_safe": True, "parallel_write_safe": True, "version": "1"}

@@ -1,0 +1,313 @@
+"""Export what the "Design your floor" page needs from floorlib, at build time.
+
+    python tools/export_designer.py OUTDIR      # writes OUTDIR/designer-data.js (+ the PNG)
+
+The page (``book/designer.md``, ``_static/designer/*.js``) solves the chain in the
+reader's browser. It types no physical value: everything comes from here.
+
+* **The floor.** For every variant, each lumped mass, stiffness and damping of
+  ``fl.paper_floor`` is exported as ``coef * prod(p ** power)`` over the parameters of
+  ``data/floor_parameters.yml`` (eq. 1-7, 19-20 are products of powers). The powers are
+  *measured* on ``fl.paper_floor`` itself -- doubling and tripling one parameter at a time --
+  and the product form is then checked at a random joint perturbation of all parameters,
+  so the export follows whatever floorlib computes and fails loudly if a formula ever
+  stops being a product of powers.
+* **Parameters and presets** from ``fl.load_parameters()`` (SI value, unit, source).
+* **The resonance search settings** (``tol``, ``window``, ``points``): the defaults of
+  ``fl.resonance``.
+* **Comfort**: the ISO 2631-1 Wk filter parameters (``fl.comfort.WEIGHTINGS``) and the
+  reaction scale (``fl.comfort.COMFORT_SCALE``).
+* **Design criteria**: the dangerous tones, the numbness band and the clear half-width
+  (``fl.design``), the load range, rubber-temperature range and base amplitude of the
+  comfort chapter (the ``parameters`` cell of ``notebooks/comfort_design.ipynb`` with the
+  manifest's overrides), the book's admissible ``Era`` intervals computed with
+  ``fl.design.admissible_range`` exactly as that chapter does, the paper's design
+  (the parameter file's ``Era`` and ``mp``) and the paper's recommendation (claim
+  ``D-era-5-6`` of ``data/paper_claims.yml``).
+
+The data is written as ``window.floorDesignerData = {...JSON...};`` so the page also works
+opened from disk (``file://``), where a browser refuses to fetch a JSON file.
+"""
+
+from __future__ import annotations
+
+import argparse
+import ast
+import inspect
+import json
+import math
+import sys
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+REPO = Path(__file__).resolve().parents[1]
+DATA_FILE = "designer-data.js"
+STATIC_FIGURE = "designer-static.png"
+COMFORT_NOTEBOOK = "notebooks/comfort_design.ipynb"
+RECOMMENDATION_CLAIM = "D-era-5-6"
+#: the comfort chapter's parameters the page uses (names of its notebook's parameters cell)
+COMFORT_PARAMETERS = (
+    "mp_min",
+    "mp_max",
+    "n_loads",
+    "Era_min",
+    "Era_max",
+    "band_halfwidth",
+    "cra_scale_hot",
+    "cra_scale_cold",
+    "Y0",
+)
+
+
+def notebook_parameters(repo: Path = REPO, template: str = COMFORT_NOTEBOOK) -> dict:
+    """The literal values of a notebook's ``parameters`` cell, with the manifest's overrides."""
+    nb = json.loads((repo / template).read_text())
+    cells = [c for c in nb["cells"] if "parameters" in c.get("metadata", {}).get("tags", [])]
+    if len(cells) != 1:
+        raise ValueError(f"{template}: expected one cell tagged 'parameters', found {len(cells)}")
+    values = {}
+    for node in ast.parse("".join(cells[0]["source"])).body:
+        if isinstance(node, ast.Assign) and len(node.targets) == 1:
+            target = node.targets[0]
+            if isinstance(target, ast.Name):
+                values[target.id] = ast.literal_eval(node.value)
+    manifest = yaml.safe_load((repo / "book" / "manifest.yml").read_text())
+    runs = [r for r in manifest.get("runs", []) if r.get("template") == template]
+    if len(runs) == 1:  # one run: the chapter's values are that run's
+        values.update(runs[0].get("parameters") or {})
+    return values
+
+
+def _comfort_settings(repo: Path) -> dict:
+    values = notebook_parameters(repo)
+    missing = [k for k in COMFORT_PARAMETERS if k not in values]
+    if missing:
+        raise ValueError(
+            f"{COMFORT_NOTEBOOK}: parameters cell lacks {missing} (the designer page needs them)"
+        )
+    return {k: values[k] for k in COMFORT_PARAMETERS}
+
+
+def _paper_recommendation(repo: Path) -> list[float]:
+    claims = yaml.safe_load((repo / "data" / "paper_claims.yml").read_text())
+    items = claims.get("claims", claims) if isinstance(claims, dict) else claims
+    for c in items:
+        if isinstance(c, dict) and c.get("id") == RECOMMENDATION_CLAIM:
+            lo, hi = (float(v) for v in c["paper"])
+            return [lo, hi]
+    raise ValueError(f"data/paper_claims.yml: no claim with id {RECOMMENDATION_CLAIM!r}")
+
+
+# ----------------------------------------------------------------------------- the floor
+
+
+def _lumped(fl, variant: int, p: dict) -> np.ndarray:
+    """All lumped values of a variant at parameters ``p`` as one vector: masses, k, b."""
+    floor = fl.paper_floor(variant=variant, **p)
+    return np.concatenate([floor.masses, floor.stiffness, floor.damping]).astype(float)
+
+
+def monomials(fl, variant: int, base: dict, *, seed: int = 0) -> list[dict]:
+    """Each lumped value of ``variant`` as ``{"coef", "powers"}``, measured on ``fl.paper_floor``."""
+    q0 = _lumped(fl, variant, base)
+    powers = [{} for _ in q0]
+    for name, value in base.items():
+        q2 = _lumped(fl, variant, {**base, name: 2.0 * value})
+        q3 = _lumped(fl, variant, {**base, name: 3.0 * value})
+        e = np.log2(q2 / q0)
+        e_int = np.round(e)
+        if np.any(np.abs(e - e_int) > 1e-9) or not np.allclose(q3 / q0, 3.0**e_int, rtol=1e-12):
+            bad = int(np.flatnonzero(np.abs(e - e_int) > 1e-9)[0]) if np.any(e != e_int) else 0
+            raise ValueError(
+                f"variant {variant}: lumped value #{bad} does not scale as a power of {name} "
+                "(expected eq. 1-7, 19-20: products of powers of the parameters)"
+            )
+        for i, ei in enumerate(e_int):
+            if ei != 0:
+                powers[i][name] = int(ei)
+    coefs = [
+        float(q / math.prod(base[n] ** e for n, e in pw.items()))
+        for q, pw in zip(q0, powers, strict=True)
+    ]
+    # the product form must hold jointly, not only one parameter at a time
+    rng = np.random.default_rng(seed)
+    trial = {n: v * float(rng.uniform(0.5, 2.0)) for n, v in base.items()}
+    q = _lumped(fl, variant, trial)
+    rebuilt = [
+        c * math.prod(trial[n] ** e for n, e in pw.items())
+        for c, pw in zip(coefs, powers, strict=True)
+    ]
+    if not np.allclose(rebuilt, q, rtol=1e-12, atol=0):
+        raise ValueError(f"variant {variant}: lumped values are not products of parameter powers")
+    return [{"coef": c, "powers": pw} for c, pw in zip(coefs, powers, strict=True)]
+
+
+def floor_data(fl) -> dict:
+    """Parameters, presets and the per-variant chain of the paper's floor."""
+    pf = fl.load_parameters()
+    base = pf.values()
+    variants = {}
+    for variant, spec in sorted(pf.variants.items()):
+        floor = fl.paper_floor(variant=variant)
+        n = floor.n
+        terms = monomials(fl, variant, base)
+        variants[str(variant)] = {
+            "title": str(spec.get("title", f"variant {variant}")),
+            "masses": [
+                {"name": name, **t} for name, t in zip(floor.mass_names, terms[:n], strict=True)
+            ],
+            "links": [
+                {"name": name, "stiffness": terms[n + i], "damping": terms[2 * n + i]}
+                for i, name in enumerate(floor.link_names)
+            ],
+        }
+    parameters = {
+        name: {
+            "value": q.value,
+            "unit": q.unit,
+            "description": q.description,
+            "source": q.source,
+            "assumed": q.assumed,
+        }
+        for name, q in pf.parameters.items()
+    }
+    presets = {
+        name: {
+            "label": name.replace("_", " ").replace("bench corrected", "bench-corrected"),
+            "values": {k: q.value for k, q in values.items()},
+            "sources": {k: q.source for k, q in values.items()},
+        }
+        for name, values in pf.presets.items()
+    }
+    return {"parameters": parameters, "presets": presets, "variants": variants}
+
+
+# ----------------------------------------------------------------------------- criteria
+
+
+def resonance_settings(fl) -> dict:
+    """The defaults of ``fl.resonance`` (tolerance [Hz], window, scan points)."""
+    sig = inspect.signature(fl.resonance).parameters
+    return {
+        "tol": float(sig["tol"].default),
+        "window": [float(v) for v in sig["window"].default],
+        "points": int(sig["points"].default),
+    }
+
+
+def design_data(fl, repo: Path = REPO) -> dict:
+    """The design criteria and the book's admissible intervals of ``Era`` (as the comfort chapter)."""
+    s = _comfort_settings(repo)
+    tones = [float(t) for t in fl.design.DANGEROUS_TONES]
+    numbness = [float(v) for v in fl.design.NUMBNESS_BAND]
+    bands = fl.design.forbidden_bands(tones, s["band_halfwidth"], [numbness])
+    loads = np.linspace(s["mp_min"], s["mp_max"], int(s["n_loads"]))
+    temperatures = np.linspace(s["cra_scale_hot"], s["cra_scale_cold"], 5)  # as the chapter
+    pf = fl.load_parameters()
+    recommended = {}
+    for variant in sorted(pf.variants):
+        recommended[str(variant)] = {}
+        for preset in pf.presets:
+            out = {}
+            for key, scale in (("loads", [1.0]), ("loads_and_temperatures", temperatures)):
+                fn = fl.design.floor_resonance_fn(variant, mp=loads, cra_scale=scale, preset=preset)
+                r = fl.design.admissible_range(
+                    fn, s["Era_min"], s["Era_max"], bands, n_grid=121, xtol=1e-3
+                )
+                out[key] = [[float(a), float(b)] for a, b in r.intervals]
+            recommended[str(variant)][preset] = out
+    return {
+        "tones": tones,
+        "numbness": numbness,
+        "halfwidth": float(s["band_halfwidth"]),
+        "bands": [[float(a), float(b)] for a, b in bands],
+        "loads": [float(v) for v in loads],
+        "mp_range": [float(s["mp_min"]), float(s["mp_max"])],
+        "temperatures": [float(v) for v in temperatures],
+        "cra_range": [float(s["cra_scale_hot"]), float(s["cra_scale_cold"])],
+        "era_search": [float(s["Era_min"]), float(s["Era_max"])],
+        "recommended": recommended,
+        "paper_design": {"Era": pf.values()["Era"], "mp": pf.values()["mp"]},
+        "paper_recommendation": _paper_recommendation(repo),
+    }
+
+
+def build_data(repo: Path = REPO) -> dict:
+    """Everything the page reads, as one JSON-serialisable dict."""
+    import floorlib as fl
+
+    wk = asdict(fl.comfort.WEIGHTINGS["Wk"])
+    return {
+        "generated_by": "tools/export_designer.py",
+        **floor_data(fl),
+        "resonance": resonance_settings(fl),
+        "comfort": {
+            "Wk": wk,
+            "scale": [[float(b), str(label)] for b, label in fl.comfort.COMFORT_SCALE],
+            "Y0": float(_comfort_settings(repo)["Y0"]),
+        },
+        "design": design_data(fl, repo),
+    }
+
+
+def static_figure(path: Path) -> None:
+    """The page's fallback without JavaScript: the layer AFRs of the paper's design (PNG)."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=True)
+    import matplotlib.pyplot as plt
+
+    import floorlib as fl
+
+    f = np.linspace(1.0, 100.0, 1000)
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.4), sharey=True, layout="constrained")
+    for ax, variant in zip(axes, (1, 2), strict=True):
+        floor = fl.paper_floor(variant=variant)
+        gain = np.abs(fl.transmissibility(floor, f))
+        for i, name in enumerate(floor.mass_names):
+            ax.plot(f, gain[:, i], label=name, lw=1.4)
+        ax.set_title(
+            f"variant {variant}, Era = {floor.params['Era']:g} 1/m², mp = "
+            f"{floor.params['mp']:g} kg/m²",
+            fontsize=9,
+        )
+        ax.set_yscale("log")
+        ax.set_xlabel("frequency f [Hz]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    axes[0].set_ylabel("|Y_i / Y_0| [-]")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def write(outdir: Path, repo: Path = REPO, figure: bool = True) -> Path:
+    """Write ``designer-data.js`` (and the fallback PNG) into ``outdir``; return the data file."""
+    outdir = Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    data = build_data(repo)
+    target = outdir / DATA_FILE
+    text = json.dumps(data, indent=1, sort_keys=True, allow_nan=False)
+    target.write_text(
+        f"// generated by tools/export_designer.py: do not edit\n"
+        f"window.floorDesignerData = {text};\n"
+    )
+    if figure:
+        static_figure(outdir / STATIC_FIGURE)
+    return target
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("outdir", type=Path, help="directory to write designer-data.js into")
+    ap.add_argument("--no-figure", action="store_true", help="skip the fallback PNG")
+    args = ap.parse_args(argv)
+    print(write(args.outdir, figure=not args.no_figure))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
