@@ -471,3 +471,18 @@ def test_export_intervals_are_the_comfort_chapters(harness):
     for lo, hi in d["recommended"]["2"]["bench_corrected"]["loads"]:
         fr = fn(np.array([0.5 * (lo + hi)]))
         assert not fl.design.in_bands(fr, bands).any()
+
+
+def test_export_cache_recomputes_only_when_an_input_changes(harness, tmp_path, monkeypatch):
+    root = harness[0]
+    for name in (export.DATA_FILE, "designer-data.sha256"):
+        shutil.copy2(root / name, tmp_path / name)
+
+    def boom(repo):
+        raise AssertionError("recomputed")
+
+    monkeypatch.setattr(export, "build_data", boom)
+    assert export.write(tmp_path, figure=False, cache=True) == tmp_path / export.DATA_FILE
+    (tmp_path / "designer-data.sha256").write_text("another input")
+    with pytest.raises(AssertionError, match="recomputed"):
+        export.write(tmp_path, figure=False, cache=True)

@@ -4,7 +4,7 @@ Loaded through ``sphinx: local_extensions`` in ``_config.yml``. When an HTML bui
 finished, ``tools/export_designer.py`` writes ``_static/designer/designer-data.js`` (the
 floor, the criteria and the book's admissible intervals, exported from floorlib) and the
 page's no-JavaScript figure into the output, next to the page's scripts that
-``html_static_path`` copied there.
+``html_static_path`` copied there. It is recomputed only when one of its inputs changed.
 """
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ def _write_designer_data(app: Sphinx, exception: Exception | None) -> None:
     if exception is not None or app.builder.format != "html":
         return
     outdir = Path(app.outdir) / "_static" / "designer"
-    target = export_designer.write(outdir, repo=Path(app.srcdir))
+    target = export_designer.write(outdir, repo=Path(app.srcdir), cache=True)
     logger.info(f"designer: wrote {target.relative_to(app.outdir)}")
 
 
