@@ -144,7 +144,13 @@
 
   // ---------------------------------------------------------------- theme
   const isDark = () => document.documentElement.dataset.theme === "dark";
+  let colourCache = null; // computed styles force a layout: read them once per theme
   function colours() {
+    if (colourCache && colourCache.dark === isDark()) return colourCache;
+    colourCache = Object.assign(readColours(), { dark: isDark() });
+    return colourCache;
+  }
+  function readColours() {
     const css = getComputedStyle(document.documentElement);
     const v = (name, fallback) => (css.getPropertyValue(name) || "").trim() || fallback;
     const dark = isDark();
@@ -252,7 +258,13 @@
 
   function criteria(params, c, res) {
     const D = data.design;
-    const withP = (extra) => M.design(data, Object.assign({}, params, extra));
+    // a condition changes the load or the rubber factor of the current design's parameters
+    const withP = (extra) => {
+      const p = Object.assign({}, c.p);
+      if ("mp" in extra) p.mp = extra.mp;
+      if ("cra_factor" in extra) p.Cra = (c.p.Cra / params.cra_factor) * extra.cra_factor;
+      return M.chainOf(data, params.variant, p);
+    };
     const frAt = (extra) => M.resonance(withP(extra), data.resonance).fr;
     // resonance avoidance (floorlib.design, the comfort chapter): the chapter's load samples
     const frLoads = D.loads.map((mp) => frAt({ mp }));
@@ -291,7 +303,7 @@
   function eraStrip(params) {
     const col = colours(), D = data.design;
     const s = SLIDERS.find((t) => t.id === "era");
-    const W = Math.max(300, Math.round($("fd-era-strip").clientWidth || 600)), x0 = 12, x1 = W - 12;
+    const W = stripWidth, x0 = 12, x1 = W - 12;
     const X = (e) => x0 + ((e - s.min) / (s.max - s.min)) * (x1 - x0);
     const rec = D.recommended[String(params.variant)][params.preset];
     const bar = (intervals, y, fill) => intervals.map(([a, b]) =>
@@ -328,7 +340,7 @@
     const cv = $("fd-anim");
     if (!state) return;
     const dpr = window.devicePixelRatio || 1;
-    const cssW = cv.clientWidth || 400, cssH = 260;
+    const cssW = Math.max(200, stripWidth), cssH = 260;
     if (cv.width !== Math.round(cssW * dpr)) { cv.width = Math.round(cssW * dpr); cv.height = Math.round(cssH * dpr); }
     const ctx = cv.getContext("2d"), col = colours();
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
@@ -366,7 +378,8 @@
   }
 
   // ---------------------------------------------------------------- update
-  let pending = false;
+  let pending = false, stripWidth = 600;
+  const measure = () => { stripWidth = Math.max(300, Math.round($("fd-era-strip").clientWidth || 600)); };
   function schedule() {
     if (pending) return;
     pending = true;
@@ -374,6 +387,7 @@
   }
 
   function update() {
+    const t0 = performance.now();
     const params = currentParams();
     for (const s of SLIDERS) $(`fd-${s.id}-val`).innerHTML = s.show(sliderValue(s) / (s.scale || 1));
     const c = M.design(data, params);
@@ -382,10 +396,13 @@
     $("fd-fr").textContent = fmt(res.fr, FR_DIGITS);
     $("fd-peak").textContent = Number.isFinite(res.peak) ? res.peak.toPrecision(3) : "–";
     const scale = $("fd-scale").value;
+    const t1 = performance.now();
     if (!plot || plotKey !== `${scale}|${c.massNames.join(",")}|${isDark()}`) buildPlot(c, scale);
     else plot.setData(afrData(c));
+    const t2 = performance.now();
     $("fd-tones").innerHTML = tonesTable(c);
     $("fd-criteria").innerHTML = criteria(params, c, res).html;
+    const t3 = performance.now();
     $("fd-era-strip").innerHTML = eraStrip(params);
     const preset = params.preset;
     const modified = ["Cra", "Cam"].filter((k) => Math.abs(params[k] / presetValue(preset, k) - 1) > 1e-3)
@@ -397,12 +414,16 @@
     if (animFollow && Number.isFinite(res.fr)) $("fd-anim-f").value = String(Math.log10(Math.min(100, Math.max(1, res.fr))));
     $("fd-anim-f-val").textContent = fmt(animF(), 2);
     $("fd-anim-play").textContent = animPlaying ? "pause" : "play";
+    const t4 = performance.now();
     drawChain(performance.now());
+    api.lastUpdateParts = { resonance: t1 - t0, chart: t2 - t1, criteria: t3 - t2, strip: t4 - t3, chain: performance.now() - t4 };
     api.updates = (api.updates || 0) + 1;
+    api.lastUpdateMs = performance.now() - t0; // for the record: one update must fit in a frame
   }
 
   // ---------------------------------------------------------------- wiring
   reset();
+  measure();
   $("fd-preset").addEventListener("input", () => { applyPreset(); schedule(); });
   $("fd-variant").addEventListener("input", schedule);
   $("fd-scale").addEventListener("input", schedule);
@@ -418,10 +439,10 @@
     let lastW = 0;
     new ResizeObserver(() => {
       const w = $("fd-afr").clientWidth;
-      if (plot && Math.abs(w - lastW) > 2) { lastW = w; plotKey = ""; schedule(); }
+      if (plot && Math.abs(w - lastW) > 2) { lastW = w; plotKey = ""; measure(); schedule(); }
     }).observe(root);
   }
-  new MutationObserver(() => { plotKey = ""; schedule(); })
+  new MutationObserver(() => { plotKey = ""; colourCache = null; schedule(); })
     .observe(document.documentElement, { attributes: true, attributeFilter: ["data-theme"] });
   update();
   requestAnimationFrame(loop);

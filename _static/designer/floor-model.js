@@ -47,12 +47,11 @@
     return v;
   }
 
-  /** The chain {m, k, b, massNames, linkNames} of a design (SI, bottom to top). */
-  function design(data, params) {
-    const key = String(params.variant === undefined ? 2 : params.variant);
+  /** The chain {m, k, b, massNames, linkNames} of a variant at parameter values p (SI). */
+  function chainOf(data, variant, p) {
+    const key = String(variant === undefined ? 2 : variant);
     const v = data.variants[key];
-    if (!v) throw new Error(`variant = ${params.variant}: expected one of ${Object.keys(data.variants).join(", ")}`);
-    const p = parameters(data, params);
+    if (!v) throw new Error(`variant = ${variant}: expected one of ${Object.keys(data.variants).join(", ")}`);
     return {
       m: v.masses.map((t) => monomial(t, p)),
       k: v.links.map((t) => monomial(t.stiffness, p)),
@@ -61,6 +60,11 @@
       linkNames: v.links.map((t) => t.name),
       p,
     };
+  }
+
+  /** The chain of a design given as the page's params (variant, preset, controls). */
+  function design(data, params) {
+    return chainOf(data, params.variant, parameters(data, params));
   }
 
   // ------------------------------------------------------------------ the chain recurrence
@@ -220,7 +224,7 @@
   }
 
   root.FloorModel = {
-    parameters, monomial, design, chainResponse, surfaceGain, firstNaturalFrequency,
+    parameters, monomial, chainOf, design, chainResponse, surfaceGain, firstNaturalFrequency,
     resonance, weighting, harmonicRms, reaction, inBands, avoidsBands, linspace,
   };
 })(typeof window !== "undefined" ? window : globalThis);
