@@ -467,10 +467,16 @@ def test_export_intervals_are_the_comfort_chapters(harness):
         fl.design.DANGEROUS_TONES, s["band_halfwidth"], [fl.design.NUMBNESS_BAND]
     )
     assert d["bands"] == [list(b) for b in bands]
-    fn = fl.design.floor_resonance_fn(2, mp=d["loads"], preset="bench_corrected")
-    for lo, hi in d["recommended"]["2"]["bench_corrected"]["loads"]:
-        fr = fn(np.array([0.5 * (lo + hi)]))
-        assert not fl.design.in_bands(fr, bands).any()
+    # independent of the search: a dense load sweep at the interval's middle and just
+    # outside its ends (the search refines the ends to 1e-3, its xtol)
+    loads = np.linspace(s["mp_min"], s["mp_max"], 200)
+    for preset in ("as_printed", "bench_corrected"):
+        for lo, hi in d["recommended"]["2"][preset]["loads"]:
+            for era, inside in ((0.5 * (lo + hi), True), (lo - 0.01, False), (hi + 0.01, False)):
+                if not s["Era_min"] <= era <= s["Era_max"]:
+                    continue  # the end of the search range, not of admissibility
+                fr, _ = fl.resonance(fl.paper_floor(variant=2, preset=preset, Era=era, mp=loads))
+                assert fl.design.in_bands(fr, bands).any() != inside, (preset, era, inside)
 
 
 def test_export_cache_recomputes_only_when_an_input_changes(harness, tmp_path, monkeypatch):

@@ -29,6 +29,28 @@ def _write_designer_data(app: Sphinx, exception: Exception | None) -> None:
     logger.info(f"designer: wrote {target.relative_to(app.outdir)}")
 
 
+PAGE = "book/designer"
+STATIC = ("_static", "designer")
+
+
+def _static_changed(app: Sphinx, env, added, changed, removed) -> list[str]:
+    """Re-write the page when one of its static files differs from the published copy.
+
+    Sphinx copies ``html_static_path`` only when some page is written, so an edit of the
+    page's JavaScript alone would never reach ``_build/html`` in an incremental build.
+    """
+    src, out = Path(app.srcdir).joinpath(*STATIC), Path(app.outdir).joinpath(*STATIC)
+    if PAGE not in env.found_docs or not src.is_dir():
+        return []
+    for path in src.rglob("*"):
+        if path.is_file():
+            copy = out / path.relative_to(src)
+            if not copy.is_file() or copy.read_bytes() != path.read_bytes():
+                return [PAGE]
+    return []
+
+
 def setup(app: Sphinx) -> dict:
+    app.connect("env-get-outdated", _static_changed)
     app.connect("build-finished", _write_designer_data)
     return {"parallel_read_safe": True, "parallel_write_safe": True, "version": "1"}

@@ -199,6 +199,25 @@ def resonance_settings(fl) -> dict:
     }
 
 
+def _resonance_fn(fl, variant: int, preset: str, loads: np.ndarray, scale: np.ndarray):
+    """``Era -> first resonance`` for every load and rubber factor, as the comfort chapter's
+    ``fl.design.floor_resonance_fn`` (written with the public ``fl.paper_floor`` only, so the
+    export does not depend on where that helper lives)."""
+    cra = float(fl.paper_floor(variant=variant, preset=preset).params["Cra"])
+
+    def fn(era):
+        floor = fl.paper_floor(
+            variant=variant,
+            preset=preset,
+            Era=np.asarray(era, dtype=float)[:, None, None],
+            mp=loads[None, :, None],
+            Cra=cra * scale[None, None, :],
+        )
+        return fl.resonance(floor)[0]
+
+    return fn
+
+
 def design_data(fl, repo: Path = REPO) -> dict:
     """The design criteria and the book's admissible intervals of ``Era`` (as the comfort chapter)."""
     s = _comfort_settings(repo)
@@ -214,7 +233,7 @@ def design_data(fl, repo: Path = REPO) -> dict:
         for preset in pf.presets:
             out = {}
             for key, scale in (("loads", [1.0]), ("loads_and_temperatures", temperatures)):
-                fn = fl.design.floor_resonance_fn(variant, mp=loads, cra_scale=scale, preset=preset)
+                fn = _resonance_fn(fl, variant, preset, loads, np.asarray(scale, dtype=float))
                 r = fl.design.admissible_range(
                     fn, s["Era_min"], s["Era_max"], bands, n_grid=121, xtol=1e-3
                 )
