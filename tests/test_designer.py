@@ -492,3 +492,56 @@ def test_export_cache_recomputes_only_when_an_input_changes(harness, tmp_path, m
     (tmp_path / "designer-data.sha256").write_text("another input")
     with pytest.raises(AssertionError, match="recomputed"):
         export.write(tmp_path, figure=False, cache=True)
+
+
+def _runs(grid, flags):
+    out, start = [], None
+    for i, ok in enumerate(flags):
+        if ok and start is None:
+            start = grid[i]
+        if not ok and start is not None:
+            out.append([start, grid[i - 1]])
+            start = None
+    if start is not None:
+        out.append([start, grid[-1]])
+    return out
+
+
+def test_live_era_intervals_against_floorlib(page, harness):
+    """The strip's admissible Era of the current design, recomputed with floorlib on the same grid."""
+    d = harness[1]["design"]
+    page.js("document.getElementById('fd-reset').click()")
+    page.frame()
+    set_control(page, "preset", "bench_corrected")
+    live = page.js(
+        "new Promise(r => { const t = () => floorExplorer.live ? r(floorExplorer.live) : "
+        "setTimeout(t, 20); t(); })"
+    )
+    params = page.js("floorExplorer.currentParams()")
+    grid = np.arange(1.0, 25.0 + 1e-9, 0.25)
+    kw = dict(variant=params["variant"], preset=params["preset"], Cam=params["Cam"], d=params["d"])
+    # resonance avoidance, the chapter's loads and the envelope rule of fl.design
+    fr, _ = fl.resonance(
+        fl.paper_floor(**kw, Cra=params["Cra"], Era=grid[:, None], mp=np.array(d["loads"])[None, :])
+    )
+    bands = [tuple(b) for b in d["bands"]]
+    res_ok = [
+        not any(lo <= row.max() and hi >= row.min() for lo, hi in bands) and not np.isnan(row).any()
+        for row in fr
+    ]
+    # isolation at every load and temperature the page samples
+    loads = np.linspace(*d["mp_range"], 36)
+    temps = np.linspace(*d["cra_range"], 8)
+    floor = fl.paper_floor(
+        **kw,
+        Cra=params["Cra"] * temps[None, :, None],
+        Era=grid[:, None, None],
+        mp=loads[None, None, :],
+    )
+    T = np.abs(fl.transmissibility(floor, d["tones"], output="surface"))
+    iso_ok = list((T <= 1).all(axis=(1, 2, 3)))
+    assert live["resonance"] == _runs(list(grid), res_ok)
+    assert live["isolation"] == _runs(list(grid), iso_ok)
+    # and the chapter's interval (searched from Era_min) ends where the live one does
+    (lo, hi), *_ = d["recommended"]["2"]["bench_corrected"]["loads"]
+    assert any(abs(b - hi) <= 0.25 for _, b in live["resonance"]), (live, hi)

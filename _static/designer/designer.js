@@ -300,6 +300,62 @@
     };
   }
 
+  /** Admissible E_ra of the current design (all other controls fixed), scanned on the
+   *  slider's range: resonance avoidance over the chapter's loads at the current rubber
+   *  factor, and isolation over every load and rubber temperature. Computed when the
+   *  controls rest (it is ~100 criteria evaluations). */
+  const LIVE_STEP = 0.25;
+  function liveIntervals(params) {
+    const D = data.design, s = SLIDERS.find((t) => t.id === "era");
+    const loadsFine = M.linspace(D.mp_range[0], D.mp_range[1], 36);
+    const tempsFine = M.linspace(D.cra_range[0], D.cra_range[1], 8);
+    const base = M.design(data, params).p;
+    const chainAt = (era, mp, factor) => {
+      const p = Object.assign({}, base, { Era: era, mp });
+      if (factor !== undefined) p.Cra = (base.Cra / params.cra_factor) * factor;
+      return M.chainOf(data, params.variant, p);
+    };
+    const grid = [], res = [], iso = [];
+    for (let e = s.min; e <= s.max + 1e-9; e += LIVE_STEP) {
+      grid.push(e);
+      res.push(M.avoidsBands(D.loads.map((mp) => M.resonance(chainAt(e, mp), data.resonance).fr), D.bands));
+      let ok = true;
+      for (const t of tempsFine) {
+        for (const mp of loadsFine) {
+          const c = chainAt(e, mp, t);
+          if (D.tones.some((f) => gainAt(c, f) > 1)) { ok = false; break; }
+        }
+        if (!ok) break;
+      }
+      iso.push(ok);
+    }
+    const runs = (flags) => {
+      const out = [];
+      let start = null;
+      flags.forEach((ok, i) => {
+        if (ok && start === null) start = grid[i];
+        if (!ok && start !== null) { out.push([start, grid[i - 1]]); start = null; }
+      });
+      if (start !== null) out.push([start, grid[grid.length - 1]]);
+      return out;
+    };
+    return { resonance: runs(res), isolation: runs(iso) };
+  }
+  let live = null, liveKey = "", liveTimer = 0;
+  function scheduleLive(params) {
+    const key = JSON.stringify(Object.assign({}, params, { Era: 0 })); // the scan does not depend on Era
+    if (key === liveKey) return; // computed or being computed for these controls
+    liveKey = key;
+    clearTimeout(liveTimer);
+    live = null;
+    api.live = null;
+    liveTimer = setTimeout(() => {
+      live = liveIntervals(params);
+      api.live = live;
+      $("fd-era-strip").innerHTML = eraStrip(currentParams());
+    }, 150);
+  }
+
   function eraStrip(params) {
     const col = colours(), D = data.design;
     const s = SLIDERS.find((t) => t.id === "era");
@@ -308,26 +364,34 @@
     const rec = D.recommended[String(params.variant)][params.preset];
     const bar = (intervals, y, fill) => intervals.map(([a, b]) =>
       `<rect x="${X(a)}" y="${y}" width="${Math.max(1, X(b) - X(a))}" height="10" fill="${fill}"/>`).join("");
+    const axis = 182;
     let ticks = "";
     for (let e = 1; e <= 25; e += 1) {
       const major = e % 4 === 0 || e === 1;
-      ticks += `<line x1="${X(e)}" x2="${X(e)}" y1="92" y2="${major ? 98 : 95}" stroke="${col.muted}"/>`;
-      if (major) ticks += `<text x="${X(e)}" y="110" text-anchor="middle">${e}</text>`;
+      ticks += `<line x1="${X(e)}" x2="${X(e)}" y1="${axis}" y2="${axis + (major ? 6 : 3)}" stroke="${col.muted}"/>`;
+      if (major) ticks += `<text x="${X(e)}" y="${axis + 18}" text-anchor="middle">${e}</text>`;
     }
-    const none = (iv) => (iv.length ? "" : " (none)");
+    const none = (iv) => (iv && !iv.length ? " (none)" : "");
     const pd = D.paper_design;
     const [r0, r1] = D.paper_recommendation;
-    return `<svg viewBox="0 0 ${W} 118" class="fd-strip" role="img" aria-label="absorber density scale">
+    const lv = live || { resonance: [], isolation: [] };
+    const wait = live ? "" : " (computing ...)";
+    return `<svg viewBox="0 0 ${W} ${axis + 26}" class="fd-strip" role="img" aria-label="absorber density scale">
       <style>text{font-size:13px;fill:${col.text}}</style>
       <text x="${x0}" y="12">book: resonance avoidance, all loads${none(rec.loads)} (searched ${D.era_search[0]}–${D.era_search[1]})</text>
       ${bar(rec.loads, 16, col.okFill)}
       <text x="${x0}" y="42">book: all loads and rubber temperatures${none(rec.loads_and_temperatures)}</text>
       ${bar(rec.loads_and_temperatures, 46, col.okFill2)}
-      <text x="${x0}" y="72">paper's recommendation ${r0}–${r1}</text>
-      ${bar([[r0, r1]], 76, col.paper)}
-      <line x1="${x0}" x2="${x1}" y1="92" y2="92" stroke="${col.muted}"/>${ticks}
-      <path d="M ${X(pd.Era)} 92 l -5 -8 h 10 z" fill="${col.text}"><title>paper's design (Era = ${pd.Era})</title></path>
-      <line id="fd-era-marker" x1="${X(params.Era)}" x2="${X(params.Era)}" y1="14" y2="92" stroke="${col.accent}" stroke-width="2.5"/>
+      <text x="${x0}" y="72">this design: resonance avoidance, all loads${live ? none(lv.resonance) : wait}</text>
+      <g id="fd-live-res">${bar(lv.resonance, 76, col.okFill)}</g>
+      <text x="${x0}" y="102">this design: isolation, all loads and temperatures${live ? none(lv.isolation) : wait}</text>
+      <g id="fd-live-iso">${bar(lv.isolation, 106, col.okFill2)}</g>
+      <text x="${x0}" y="132">paper's recommendation ${r0}–${r1}</text>
+      ${bar([[r0, r1]], 136, col.paper)}
+      <text x="${x0}" y="162">paper's design: E<tspan baseline-shift="sub" font-size="10">ra</tspan> = ${pd.Era} (triangle)</text>
+      <line x1="${x0}" x2="${x1}" y1="${axis}" y2="${axis}" stroke="${col.muted}"/>${ticks}
+      <path d="M ${X(pd.Era)} ${axis} l -5 -8 h 10 z" fill="${col.text}"><title>paper's design (Era = ${pd.Era})</title></path>
+      <line id="fd-era-marker" x1="${X(params.Era)}" x2="${X(params.Era)}" y1="14" y2="${axis}" stroke="${col.accent}" stroke-width="2.5"/>
     </svg>`;
   }
 
@@ -403,6 +467,7 @@
     $("fd-tones").innerHTML = tonesTable(c);
     $("fd-criteria").innerHTML = criteria(params, c, res).html;
     const t3 = performance.now();
+    scheduleLive(params);
     $("fd-era-strip").innerHTML = eraStrip(params);
     const preset = params.preset;
     const modified = ["Cra", "Cam"].filter((k) => Math.abs(params[k] / presetValue(preset, k) - 1) > 1e-3)
