@@ -378,6 +378,7 @@
     const wait = live ? "" : " (computing ...)";
     return `<svg viewBox="0 0 ${W} ${axis + 26}" class="fd-strip" role="img" aria-label="absorber density scale">
       <style>text{font-size:13px;fill:${col.text}}</style>
+      <line id="fd-era-marker" x1="${X(params.Era)}" x2="${X(params.Era)}" y1="14" y2="${axis}" stroke="${col.accent}" stroke-width="2.5" opacity="0.75"/>
       <text x="${x0}" y="12">book: resonance avoidance, all loads${none(rec.loads)} (searched ${D.era_search[0]}–${D.era_search[1]})</text>
       ${bar(rec.loads, 16, col.okFill)}
       <text x="${x0}" y="42">book: all loads and rubber temperatures${none(rec.loads_and_temperatures)}</text>
@@ -391,7 +392,6 @@
       <text x="${x0}" y="162">paper's design: E<tspan baseline-shift="sub" font-size="10">ra</tspan> = ${pd.Era} (triangle)</text>
       <line x1="${x0}" x2="${x1}" y1="${axis}" y2="${axis}" stroke="${col.muted}"/>${ticks}
       <path d="M ${X(pd.Era)} ${axis} l -5 -8 h 10 z" fill="${col.text}"><title>paper's design (Era = ${pd.Era})</title></path>
-      <line id="fd-era-marker" x1="${X(params.Era)}" x2="${X(params.Era)}" y1="14" y2="${axis}" stroke="${col.accent}" stroke-width="2.5"/>
     </svg>`;
   }
 
