@@ -263,7 +263,15 @@ def test_bad_input_names_the_field(page):
     msg = page.js(
         "(() => { try { floorExplorer.resonance({Era: -1}); } catch (e) { return e.message; } })()"
     )
-    assert msg.startswith("Era = -1: expected"), msg
+    assert msg.startswith("Era = -1: expected a finite number > 0"), msg
+    msg = page.js(
+        "(() => { try { floorExplorer.resonance({Cam: 0}); } catch (e) { return e.message; } })()"
+    )
+    assert msg.startswith("Cam = 0: expected a finite number > 0"), msg
+    msg = page.js(
+        "(() => { try { floorExplorer.resonance({mp: -5}); } catch (e) { return e.message; } })()"
+    )
+    assert msg.startswith("mp = -5: expected a finite number >= 0"), msg
     msg = page.js(
         "(() => { try { floorExplorer.resonance({preset: 'x'}); } catch (e) { return e.message; } })()"
     )
@@ -317,6 +325,11 @@ def test_each_control_moves_the_displayed_resonance_as_floorlib(page):
         if control != "scale":  # the axis toggle does not change the floor
             assert text != previous, f"moving {control} did not change the displayed resonance"
         previous = text
+    # the peak is shown to three significant digits
+    _, peak = fl.resonance(floorlib_floor(params), tol=1e-9)
+    assert float(page.js("document.getElementById('fd-peak').textContent")) == float(
+        f"{float(peak):.3g}"
+    )
     # the tones table shows floorlib's |Y_p/Y_0| to its three digits
     floor = floorlib_floor(params)
     for f, cell in ((7.5, "fd-T-7p5"), (38.0, "fd-T-38")):

@@ -64,7 +64,11 @@ COMFORT_PARAMETERS = (
 
 
 def notebook_parameters(repo: Path = REPO, template: str = COMFORT_NOTEBOOK) -> dict:
-    """The literal values of a notebook's ``parameters`` cell, with the manifest's overrides."""
+    """The literal values of a notebook's ``parameters`` cell, with the manifest's overrides.
+
+    The overrides apply when ``book/manifest.yml`` runs the template exactly once (then the
+    chapter's numbers are that run's); with several runs the template's defaults are used.
+    """
     nb = json.loads((repo / template).read_text())
     cells = [c for c in nb["cells"] if "parameters" in c.get("metadata", {}).get("tags", [])]
     if len(cells) != 1:

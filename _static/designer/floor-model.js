@@ -27,8 +27,10 @@
     for (const [name, value] of Object.entries(params)) {
       if (name === "preset" || name === "variant" || name === "cra_factor") continue;
       if (!(name in p)) throw new Error(`${name} = ${value}: not a floor parameter`);
-      if (!(typeof value === "number" && isFinite(value) && value >= 0)) {
-        throw new Error(`${name} = ${value}: expected a finite number >= 0`);
+      // floorlib takes positive values; the page's load slider also reaches the empty floor
+      const low = name === "mp" ? 0 : Number.MIN_VALUE;
+      if (!(typeof value === "number" && isFinite(value) && value >= low)) {
+        throw new Error(`${name} = ${value}: expected a finite number ${name === "mp" ? ">= 0" : "> 0"}`);
       }
       p[name] = value;
     }
