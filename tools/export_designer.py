@@ -96,14 +96,27 @@ def _comfort_settings(repo: Path) -> dict:
     return {k: values[k] for k in COMFORT_PARAMETERS}
 
 
+def _claims_file(repo: Path) -> Path:
+    """``data/paper_claims.yml`` (or, should it move into the package, its copy there)."""
+    for path in [
+        repo / "data" / "paper_claims.yml",
+        *sorted(repo.glob("floorlib/**/paper_claims.yml")),
+    ]:
+        if path.is_file():
+            return path
+    raise ValueError(
+        f"{repo}: no data/paper_claims.yml (the designer page reads claim {RECOMMENDATION_CLAIM})"
+    )
+
+
 def _paper_recommendation(repo: Path) -> list[float]:
-    claims = yaml.safe_load((repo / "data" / "paper_claims.yml").read_text())
+    claims = yaml.safe_load(_claims_file(repo).read_text())
     items = claims.get("claims", claims) if isinstance(claims, dict) else claims
     for c in items:
         if isinstance(c, dict) and c.get("id") == RECOMMENDATION_CLAIM:
             lo, hi = (float(v) for v in c["paper"])
             return [lo, hi]
-    raise ValueError(f"data/paper_claims.yml: no claim with id {RECOMMENDATION_CLAIM!r}")
+    raise ValueError(f"{_claims_file(repo)}: no claim with id {RECOMMENDATION_CLAIM!r}")
 
 
 # ----------------------------------------------------------------------------- the floor
@@ -311,8 +324,8 @@ def static_figure(path: Path) -> None:
 #: what the export reads: when none of it changed, an existing export is kept (fast rebuilds)
 INPUTS = (
     "floorlib/**/*.py",
-    "data/floor_parameters.yml",
-    "data/paper_claims.yml",
+    "floorlib/**/*.yml",
+    "data/*.yml",
     COMFORT_NOTEBOOK,
     "book/manifest.yml",
     "tools/export_designer.py",
