@@ -45,8 +45,9 @@ def main() -> int:
         img_diff = [k for k in img if ga[k][1] != (gb.get(k) or ("", ""))[1]]
         total += len(ga)
         figs += len(img)
+        differing += len(text_diff) + len(img_diff)
         print(
-            f"{a.name}: {len(ga)} keys main / {len(gb)} here; text values differing: {len(text_diff)}; "
+            f"{a.name}: {len(ga)} keys before / {len(gb)} after; text values differing: {len(text_diff)}; "
             f"figures {len(img)}, PNG bytes differing: {len(img_diff)}"
         )
         for k in sorted(text_diff):
