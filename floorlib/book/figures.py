@@ -1649,3 +1649,254 @@ def plot_noise_errors(noise_percent, errors: Mapping, target: float = 1.0):
     ax.set_ylim(1e-4, None)
     legend_below(fig, ncol=3)
     return fig
+
+
+# --- uncertainty bands and the paper's own layouts (Fig. 8, Fig. 9) ----------------------------
+
+
+def _band(ax, x, lo, hi, colour, alpha: float = 0.22, **kwargs):
+    """A shaded band between ``lo`` and ``hi`` over ``x``, without an edge."""
+    return ax.fill_between(x, lo, hi, color=colour, alpha=alpha, lw=0, **kwargs)
+
+
+def afr_paper_form(f, H, names, title: str | None = None, f_max: float = 100.0):
+    """The layer AFRs as the paper's Fig. 8 shows them: linear axes, ``Y/Y_0`` against f.
+
+    One panel per element (mass), 1 Hz to ``f_max`` on a linear frequency axis, a linear
+    amplitude axis from 0.
+
+    Parameters
+    ----------
+    f : array_like, shape (nf,)
+        Frequencies [Hz].
+    H : array_like, shape (nf, n)
+        ``|Y_i / Y_0|`` of every mass [-].
+    names : sequence of str
+        The masses, bottom to top.
+    title : str, optional
+    f_max : float
+        Upper end of the frequency axis [Hz].
+
+    Returns
+    -------
+    matplotlib Figure
+    """
+    f, H = np.asarray(f, dtype=float), np.asarray(H, dtype=float)
+    n = len(names)
+    ncols = 2
+    nrows = int(math.ceil(n / ncols))
+    fig, axes = figure(nrows, ncols, figsize=(FIG_WIDTH, 1.0 + 2.4 * nrows), squeeze=False)
+    top = 1.1 * float(np.max(H))
+    for i, ax in enumerate(axes.ravel()):
+        if i >= n:
+            ax.set_visible(False)
+            continue
+        ax.plot(f, H[:, i], color=layer_colour(names[i]), lw=1.8)
+        ax.axhline(1.0, **layer_style("car base"))
+        ax.set_xlim(0, f_max)
+        ax.set_ylim(0, top)
+        ax.set_title(f"({'abcdefgh'[i]}) {names[i]}", fontsize=10.5, loc="left")
+        ax.set_xlabel("$f$ [Hz]")
+        ax.set_ylabel("$Y/Y_0$ [–]")
+    if title:
+        fig.suptitle(title, fontsize=11)
+    return fig
+
+
+def afr_bands(f, H, lo, hi, names, title: str | None = None, fr=None, confidence: float = 0.95):
+    """The book's view of the layer AFRs: log-log, every mass with its uncertainty band.
+
+    Parameters
+    ----------
+    f : array_like, shape (nf,)
+    H, lo, hi : array_like, shape (nf, n)
+        Nominal ``|Y_i/Y_0|`` and the band's ends [-].
+    names : sequence of str
+    title : str, optional
+    fr : (float, float, float), optional
+        Nominal first resonance and its interval [Hz], marked on the frequency axis.
+    confidence : float
+        The band's level, for the legend.
+
+    Returns
+    -------
+    matplotlib Figure
+    """
+    f = np.asarray(f, dtype=float)
+    fig, ax = figure(figsize=(FIG_WIDTH, 4.4))
+    ax.axhline(1.0, **layer_style("car base"), label="car base, $Y_0$")
+    for i, name in enumerate(names):
+        style = layer_style(name, i)
+        _band(ax, f, lo[:, i], hi[:, i], style["color"], alpha=0.18, zorder=style["zorder"] - 0.5)
+        ax.plot(f, H[:, i], **style, label=name)
+    if fr is not None:
+        f0, f_lo, f_hi = fr
+        ax.axvspan(f_lo, f_hi, color="k", alpha=0.08, lw=0)
+        ax.axvline(f0, color="k", lw=0.8, ls=":")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlim(f.min(), f.max())
+    plain_log_axis(ax.xaxis)
+    ax.set_xlabel("excitation frequency $f$ [Hz]")
+    ax.set_ylabel("amplitude ratio $|Y_i / Y_0|$ [–]")
+    handles, labels = ax.get_legend_handles_labels()
+    handles.append(mpl.patches.Patch(color="0.5", alpha=0.3, lw=0))
+    labels.append(f"{100 * confidence:g} % band")
+    if fr is not None:
+        handles.append(mpl.patches.Patch(color="k", alpha=0.08, lw=0))
+        labels.append("interval of $f_r$")
+    ax.legend(handles, labels, loc="lower left", title="mass $i$")
+    if title:
+        ax.set_title(title, fontsize=10.5)
+    return fig
+
+
+def map_grid_clear(
+    x,
+    ys: Sequence,
+    zs: Sequence,
+    *,
+    xlabel: str,
+    ylabels: Sequence[str],
+    logy: Sequence[bool],
+    titles: Sequence[Sequence[str]],
+    zlabel: str,
+    cmap: str = "viridis",
+    lines: Sequence[float] = (),
+    line_unit: str = "",
+    n_levels: int = 12,
+):
+    """:func:`map_grid` without colliding labels: one label per line, titles that fit.
+
+    The filled levels are read off the colour bar (its ticks are the black contour lines,
+    unlabelled); only the reference ``lines`` (dashed red) carry a label, one per line, placed
+    by matplotlib away from the other labels. Titles are drawn in the panel's width (long
+    ones wrap). Arguments as for :func:`map_grid`.
+
+    Returns
+    -------
+    matplotlib Figure
+    """
+    import textwrap
+
+    from matplotlib.ticker import MaxNLocator
+
+    nrows, ncols = len(zs), len(ys)
+    fig, axes = figure(
+        nrows,
+        ncols,
+        figsize=(FIG_WIDTH, 0.6 + 3.2 * nrows + (0.35 if lines else 0.0)),
+        sharex=True,
+        squeeze=False,
+    )
+    for r in range(nrows):
+        zmin = min(float(np.nanmin(z)) for z in zs[r])
+        zmax = max(float(np.nanmax(z)) for z in zs[r])
+        levels = MaxNLocator(n_levels).tick_values(zmin, zmax)
+        for c in range(ncols):
+            ax = axes[r, c]
+            z = np.asarray(zs[r][c])
+            cs = ax.contourf(x, ys[c], z.T, levels=levels, cmap=light_colormap(cmap))
+            ax.contour(x, ys[c], z.T, levels=levels[::2], colors="k", linewidths=0.5, alpha=0.6)
+            if logy[c]:
+                ax.set_yscale("log")
+                sci_log_axis(ax.yaxis)
+            ax.grid(False)
+            for level in lines:
+                if np.nanmin(z) < level < np.nanmax(z):
+                    edge = ax.contour(
+                        x, ys[c], z.T, levels=[level], colors="red", linestyles="--", linewidths=1.5
+                    )
+                    ax.clabel(
+                        edge,
+                        fmt=f"%g {line_unit}".strip(),
+                        fontsize=9.5,
+                        colors="red",
+                        inline_spacing=4,
+                        use_clabeltext=True,
+                    )
+            ax.set_ylabel(ylabels[c])
+            ax.set_title(textwrap.fill(titles[r][c], 30), fontsize=10, loc="left")
+            if r == nrows - 1:
+                ax.set_xlabel(xlabel)
+        fig.colorbar(cs, ax=axes[r, :], label=zlabel, shrink=0.95, pad=0.02, ticks=levels[::2])
+    if lines:
+        edges = ", ".join(f"{v:g}" for v in lines)
+        handle = mpl.lines.Line2D([], [], color="red", ls="--", lw=1.5)
+        legend_below(fig, handles=[handle], labels=[f"the paper's band edges {edges} {line_unit}"])
+    return fig
+
+
+def fig9_paper_form(panels: Sequence[Mapping], confidence: float = 0.95):
+    """Fig. 9 in the paper's layout: curves of the first resonance, one per value of a second
+    parameter, each with its uncertainty band.
+
+    Parameters
+    ----------
+    panels : sequence of mapping, one per panel (drawn in a grid of two columns)
+        Each with ``"x"`` (shape (nx,)), ``"curves"``: a mapping of legend label to
+        ``(nominal, lo, hi)`` arrays of shape (nx,), ``"xlabel"``, ``"title"``, and optionally
+        ``"legend_title"``.
+    confidence : float
+        The bands' level, for the legend.
+
+    Returns
+    -------
+    matplotlib Figure
+    """
+    import textwrap
+
+    n = len(panels)
+    nrows = int(math.ceil(n / 2))
+    fig, axes = figure(nrows, 2, figsize=(FIG_WIDTH, 0.9 + 3.3 * nrows), squeeze=False)
+    for k, ax in enumerate(axes.ravel()):
+        if k >= n:
+            ax.set_visible(False)
+            continue
+        p = panels[k]
+        x = np.asarray(p["x"], dtype=float)
+        for j, (label, (mid, lo, hi)) in enumerate(p["curves"].items()):
+            colour = SERIES_COLOURS[j % len(SERIES_COLOURS)]
+            _band(ax, x, lo, hi, colour)
+            ax.plot(x, mid, color=colour, ls=LINESTYLES[j % len(LINESTYLES)], label=label)
+        ax.set_xlim(x.min(), x.max())
+        ax.set_ylim(0, None)
+        ax.set_xlabel(p["xlabel"])
+        ax.set_ylabel("first resonance $f_r$ [Hz]")
+        ax.set_title(textwrap.fill(p["title"], 32), fontsize=10, loc="left")
+        ax.legend(
+            title=p.get("legend_title"),
+            loc=p.get("legend_loc", "upper right"),
+            fontsize=9,
+            title_fontsize=9,
+        )
+    band = mpl.patches.Patch(color="0.5", alpha=0.3, lw=0)
+    legend_below(fig, handles=[band], labels=[f"{100 * confidence:g} % band (Monte Carlo)"])
+    return fig
+
+
+def plot_interval_bars(rows: Sequence[Mapping], xlabel: str, ax=None):
+    """Horizontal interval bars: one row per source of uncertainty, nominal value marked.
+
+    Parameters
+    ----------
+    rows : sequence of mapping
+        Each with ``"label"``, ``"lo"``, ``"hi"``, ``"nominal"`` and optionally ``"colour"``.
+    xlabel : str
+    ax : matplotlib Axes, optional
+
+    Returns
+    -------
+    matplotlib Axes
+    """
+    if ax is None:
+        _, ax = figure(figsize=(FIG_WIDTH, 0.8 + 0.45 * len(rows)))
+    for j, r in enumerate(rows):
+        y = len(rows) - 1 - j
+        colour = r.get("colour", SERIES_COLOURS[0])
+        ax.plot([r["lo"], r["hi"]], [y, y], color=colour, lw=5, solid_capstyle="butt", alpha=0.7)
+        ax.plot(r["nominal"], y, "|", color="k", ms=14, mew=2)
+    ax.set_yticks(range(len(rows)), [r["label"] for r in rows][::-1])
+    ax.set_xlabel(xlabel)
+    ax.grid(axis="y", visible=False)
+    return ax
