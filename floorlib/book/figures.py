@@ -1693,7 +1693,7 @@ def afr_paper_form(f, H, names, title: str | None = None, f_max: float = 100.0):
             continue
         ax.plot(f, H[:, i], color=layer_colour(names[i]), lw=1.8)
         ax.axhline(1.0, **layer_style("car base"))
-        ax.set_xlim(0, f_max)
+        ax.set_xlim(float(f.min()), f_max)
         ax.set_ylim(0, top)
         ax.set_title(f"({'abcdefgh'[i]}) {names[i]}", fontsize=10.5, loc="left")
         ax.set_xlabel("$f$ [Hz]")
@@ -1703,8 +1703,18 @@ def afr_paper_form(f, H, names, title: str | None = None, f_max: float = 100.0):
     return fig
 
 
-def afr_bands(f, H, lo, hi, names, title: str | None = None, fr=None, confidence: float = 0.95):
-    """The book's view of the layer AFRs: log-log, every mass with its uncertainty band.
+def afr_bands(
+    f,
+    H,
+    lo,
+    hi,
+    names,
+    title: str | None = None,
+    fr=None,
+    confidence: float = 0.95,
+    scale: str = "loglog",
+):
+    """The book's view of the layer AFRs: log axes, every mass with its uncertainty band.
 
     Parameters
     ----------
@@ -1717,11 +1727,15 @@ def afr_bands(f, H, lo, hi, names, title: str | None = None, fr=None, confidence
         Nominal first resonance and its interval [Hz], marked on the frequency axis.
     confidence : float
         The band's level, for the legend.
+    scale : {"loglog", "semilogx"}
+        Log amplitude axis, or linear amplitude over log frequency.
 
     Returns
     -------
     matplotlib Figure
     """
+    if scale not in ("loglog", "semilogx"):
+        raise ValueError(f"scale: {scale!r} unknown; expected 'loglog' or 'semilogx'")
     f = np.asarray(f, dtype=float)
     fig, ax = figure(figsize=(FIG_WIDTH, 4.4))
     ax.axhline(1.0, **layer_style("car base"), label="car base, $Y_0$")
@@ -1734,7 +1748,10 @@ def afr_bands(f, H, lo, hi, names, title: str | None = None, fr=None, confidence
         ax.axvspan(f_lo, f_hi, color="k", alpha=0.08, lw=0)
         ax.axvline(f0, color="k", lw=0.8, ls=":")
     ax.set_xscale("log")
-    ax.set_yscale("log")
+    if scale == "loglog":
+        ax.set_yscale("log")
+    else:
+        ax.set_ylim(0, None)
     ax.set_xlim(f.min(), f.max())
     plain_log_axis(ax.xaxis)
     ax.set_xlabel("excitation frequency $f$ [Hz]")
@@ -1745,7 +1762,9 @@ def afr_bands(f, H, lo, hi, names, title: str | None = None, fr=None, confidence
     if fr is not None:
         handles.append(mpl.patches.Patch(color="k", alpha=0.08, lw=0))
         labels.append("interval of $f_r$")
-    ax.legend(handles, labels, loc="lower left", title="mass $i$")
+    ax.legend(
+        handles, labels, loc="lower left" if scale == "loglog" else "upper right", title="mass $i$"
+    )
     if title:
         ax.set_title(title, fontsize=10.5)
     return fig
