@@ -66,6 +66,23 @@ def test_maps_default_against_one_mass_estimate(maps_default):
     assert g["absorber_share_fig6"] > 90.0  # percent of the first mode's strain energy
 
 
+def test_maps_intervals_against_one_mass_temperature_law(maps_default):
+    """The rubber temperature (Cra x U(0.8, 1.5)) dominates; fr ~ sqrt(Cra) for one mass, so
+    the 95 % ends of every corner are its nominal value times sqrt(0.8 + 0.7 q). 4 %: four
+    quantile errors at 400 draws (1.4 %), bench and geometry (< 1 %), damped-peak shift (< 1 %)."""
+    g = maps_default
+    lo, hi = np.sqrt(0.8 + 0.7 * 0.025), np.sqrt(0.8 + 0.7 * 0.975)
+    for key in ("as_printed", "bench_corrected"):
+        for corner in ("empty_lo", "empty_hi", "full_lo", "full_hi"):
+            nominal = g[f"{key}_fr_{corner}"]
+            assert g[f"{key}_fr_{corner}_q_lo"] == pytest.approx(lo * nominal, rel=0.04)
+            assert g[f"{key}_fr_{corner}_q_hi"] == pytest.approx(hi * nominal, rel=0.04)
+        # Era 4 -> 20 over every draw: the damped ratio stays below the undamped sqrt(5)
+        assert g[f"{key}_ratio_max_q_hi"] < np.sqrt(5)
+        assert g[f"{key}_ratio_min_q_lo"] <= g[f"{key}_ratio_min"] <= g[f"{key}_ratio_min_q_hi"]
+        assert g[f"{key}_n_missing"] == 0
+
+
 def test_maps_cra_needed_by_one_mass_estimate(maps_default):
     g = maps_default
     # fr = sqrt(Cra Era / M) / 2 pi  ->  Cra = (2 pi fr)^2 M / Era; the damped peak sits below
@@ -77,8 +94,12 @@ def test_maps_cra_needed_by_one_mass_estimate(maps_default):
 
 
 def test_maps_variant1_bench_corrected(tmp_path):
-    g = run(tmp_path, "resonance_maps", variant=1, presets="bench_corrected", n_grid=15)
+    g = run(
+        tmp_path, "resonance_maps", variant=1, presets="bench_corrected", n_grid=15, n_samples=60
+    )
     assert g["bench_corrected_fr_min"] == pytest.approx(sdof(1.91e5, 4.0, 1, 450.0), rel=0.03)
+    assert g["bench_corrected_fr_min_q_lo"] < g["bench_corrected_fr_min"]
+    assert g["bench_corrected_fr_min"] < g["bench_corrected_fr_min_q_hi"]
     assert "as_printed_fr_min" not in g
     assert (tmp_path / "tables" / "resonance_maps_v1.csv").is_file()
 
@@ -87,6 +108,7 @@ def test_maps_bad_parameters(tmp_path):
     fails_early(tmp_path, "resonance_maps", "variant", variant=3)
     fails_early(tmp_path, "resonance_maps", "mp_min", mp_min=-100.0)
     fails_early(tmp_path, "resonance_maps", "presets", presets="as_printed,warm")
+    fails_early(tmp_path, "resonance_maps", "confidence", confidence=1.5)
 
 
 # ----------------------------------------------------------------------------- sensitivity
@@ -115,13 +137,48 @@ def test_sensitivity_default(tmp_path):
     assert g["swing_fr_rho_p"] == pytest.approx(
         100 * abs(g["S_fr_rho_p"]) * np.log(750 / 650), rel=0.05
     )
+    check_uncertainty(g)
+
+
+def sd_log_uniform(lo, hi):
+    """Standard deviation of ln c for c ~ U(lo, hi), from the integrals of ln c and ln^2 c."""
+
+    def mean(F):
+        return (F(hi) - F(lo)) / (hi - lo)
+
+    m1 = mean(lambda x: x * np.log(x) - x)
+    m2 = mean(lambda x: x * np.log(x) ** 2 - 2 * x * np.log(x) + 2 * x)
+    return np.sqrt(m2 - m1**2)
+
+
+def check_uncertainty(g):
+    """Temperature only: ln fr = S ln c + const to first order, c ~ U(0.8, 1.5)."""
+    sd_c = sd_log_uniform(0.8, 1.5)
+    # the linearised spread is S_Cra times the spread of the draws (a sample sd: 1.1 % error
+    # at 4000 draws, 4 % allowed); the sampled one agrees with it where fr is log-linear
+    assert g["lin_temperature_fr_sd"] == pytest.approx(abs(g["S_fr_Cra"]) * sd_c, rel=0.04)
+    assert g["mc_temperature_fr_sd"] == pytest.approx(abs(g["S_fr_Cra"]) * sd_c, rel=0.06)
+    # the sampled interval is the nominal fr times (0.8 + 0.7 q)^S, q = 0.025 and 0.975
+    s = g["S_fr_Cra"]
+    assert g["mc_temperature_fr_lo"] == pytest.approx(g["fr0"] * (0.8 + 0.7 * 0.025) ** s, rel=0.01)
+    assert g["mc_temperature_fr_hi"] == pytest.approx(g["fr0"] * (0.8 + 0.7 * 0.975) ** s, rel=0.01)
+    # the linearised interval is centred on the nominal value in ln, the sampled one is not
+    # (its nominal comes from fl.resonance at the default 1e-4 Hz search tolerance)
+    assert g["fr_nominal"] == pytest.approx(g["fr0"], abs=2e-4)
+    assert g["lin_all_fr_lo"] * g["lin_all_fr_hi"] == pytest.approx(g["fr_nominal"] ** 2, rel=1e-9)
+    assert g["mc_all_fr_lo"] < g["fr0"] < g["mc_all_fr_hi"]
+    # the Monte Carlo's own error at n: a 95 % quantile of 4000 draws moves by ~0.2 %
+    assert g["conv_fr_pct"] < 1.0
+    assert g["n_missing"] == 0
 
 
 def test_sensitivity_other_point_and_bad_input(tmp_path):
     g = run(tmp_path, "sensitivity", preset="bench_corrected", Era=10.0, mp=300.0, n_load=4)
     scaling_laws(g)
+    check_uncertainty(g)
     fails_early(tmp_path, "sensitivity", "preset", preset="nope")
     fails_early(tmp_path, "sensitivity", "mp", mp=-5.0)
+    fails_early(tmp_path, "sensitivity", "n_samples", n_samples=10)
 
 
 # ----------------------------------------------------------------------------- scorecard

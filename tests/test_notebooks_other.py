@@ -54,18 +54,43 @@ def check_bench_tables(g):
     assert g["t1_k_one_status"] == "differs" and g["t1_c_one_status"] == "agrees"
 
 
+def check_bench_uncertainty(g, n):
+    """Temperature only: fr is monotone in Cra, so the q-quantile of fr is fl.resonance at
+    Cra x (0.8 + 0.7 q); four standard errors of a sampled quantile of n draws."""
+    for variant in (1, 2):
+        for preset in ("as_printed", "bench_corrected"):
+            key = f"unc_v{variant}_{preset}"
+            cra = fl.paper_floor(variant=variant, preset=preset).params["Cra"]
+            for q, end in ((0.025, "lo"), (0.975, "hi")):
+                c = 0.8 + 0.7 * q
+                floor = fl.paper_floor(variant=variant, preset=preset, Cra=c * cra, Era=4, mp=150)
+                exact = float(fl.resonance(floor)[0])
+                tol = 4 * 0.5 * 0.7 * math.sqrt(q * (1 - q) / n) / c
+                assert g[f"{key}_temperature_fr_{end}"] == pytest.approx(exact, rel=tol)
+            # the bench scatter: Cra from the rounding of the Table 1 stamps (+/- 0.3 % in fr)
+            # and the damping scatter shifting the damped peak (about 1 %)
+            fr0 = g[f"{key}_fr0"]
+            assert 0.98 * fr0 < g[f"{key}_bench_fr_lo"] < fr0 < g[f"{key}_bench_fr_hi"] < 1.02 * fr0
+            assert g[f"{key}_all_peak_lo"] < g[f"{key}_peak0"] < g[f"{key}_all_peak_hi"]
+
+
 def test_bench_default(tmp_path):
-    check_bench_tables(run(tmp_path, "notebooks/bench.ipynb"))
+    g = run(tmp_path, "notebooks/bench.ipynb")
+    check_bench_tables(g)
+    check_bench_uncertainty(g, 4000)
 
 
 def test_bench_other_noise_and_seed(tmp_path):
     # the printed tables do not depend on the synthetic noise or the bootstrap
-    check_bench_tables(run(tmp_path, "notebooks/bench.ipynb", noise=0.005, seed=7, n_boot=300))
+    g = run(tmp_path, "notebooks/bench.ipynb", noise=0.005, seed=7, n_boot=300, n_samples=2000)
+    check_bench_tables(g)
+    check_bench_uncertainty(g, 2000)
 
 
 def test_bench_bad_parameters(tmp_path):
     fails_early(tmp_path, "notebooks/bench.ipynb", "noise", noise=-1.0)
     fails_early(tmp_path, "notebooks/bench.ipynb", "table1", table1="data/missing.csv")
+    fails_early(tmp_path, "notebooks/bench.ipynb", "n_samples", n_samples=5)
 
 
 # --- derivation: the printed eq. 13 against floorlib's state matrix -----------------------

@@ -183,11 +183,18 @@ def test_layer_afr_against_one_mass_physics(afr_runs, which):
     assert g["gain_f_max"] < 0.05  # far above resonance the floor isolates strongly
     # the beams stand still at the natural frequency of the floor above them, beams held
     assert g["beams_antiresonance"] == pytest.approx(g["beams_antiresonance_theory"], rel=0.01)
+    # uncertainty: the rubber temperature (Cra x U(0.8, 1.5)) dominates; one mass, fr ~ sqrt(Cra),
+    # so the 95 % ends are fr sqrt(0.8 + 0.7 q), q = 0.025, 0.975. 4 % = four quantile errors
+    # at 400 draws (1.4 %) + bench and geometry (< 1 %) + the damped-peak shift (< 1 %)
+    assert g["fr_q_lo"] == pytest.approx(g["fr"] * math.sqrt(0.8 + 0.7 * 0.025), rel=0.04)
+    assert g["fr_q_hi"] == pytest.approx(g["fr"] * math.sqrt(0.8 + 0.7 * 0.975), rel=0.04)
+    assert g["peak_q_lo"] < g["peak"] < g["peak_q_hi"] and g["n_missing"] == 0
 
 
 def test_layer_afr_bad_parameters(tmp_path):
     assert "variant" in fails_early("layer_afr", tmp_path, variant=3)
     assert "scale" in fails_early("layer_afr", tmp_path, scale="polar")
+    assert "n_samples" in fails_early("layer_afr", tmp_path, n_samples=3)
 
 
 # --- the variants compared ---------------------------------------------------------------------

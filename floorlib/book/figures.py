@@ -1790,7 +1790,7 @@ def map_grid_clear(
     The filled levels are read off the colour bar (its ticks are the black contour lines,
     unlabelled); only the reference ``lines`` (dashed red) carry a label, one per line, placed
     by matplotlib away from the other labels. Titles are drawn in the panel's width (long
-    ones wrap). Arguments as for :func:`map_grid`.
+    ones wrap, unless they hold their own line breaks). Arguments as for :func:`map_grid`.
 
     Returns
     -------
@@ -1835,7 +1835,10 @@ def map_grid_clear(
                         use_clabeltext=True,
                     )
             ax.set_ylabel(ylabels[c])
-            ax.set_title(textwrap.fill(titles[r][c], 30), fontsize=10, loc="left")
+            title = titles[r][c]
+            ax.set_title(
+                title if "\n" in title else textwrap.fill(title, 30), fontsize=10, loc="left"
+            )
             if r == nrows - 1:
                 ax.set_xlabel(xlabel)
         fig.colorbar(cs, ax=axes[r, :], label=zlabel, shrink=0.95, pad=0.02, ticks=levels[::2])
