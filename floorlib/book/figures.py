@@ -1659,7 +1659,9 @@ def _band(ax, x, lo, hi, colour, alpha: float = 0.22, **kwargs):
     return ax.fill_between(x, lo, hi, color=colour, alpha=alpha, lw=0, **kwargs)
 
 
-def afr_paper_form(f, H, names, title: str | None = None, f_max: float = 100.0):
+def afr_paper_form(
+    f, H, names, title: str | None = None, f_max: float = 100.0, symbols: Mapping | None = None
+):
     """The layer AFRs as the paper's Fig. 8 shows them: linear axes, ``Y/Y_0`` against f.
 
     One panel per element (mass), 1 Hz to ``f_max`` on a linear frequency axis, a linear
@@ -1676,12 +1678,16 @@ def afr_paper_form(f, H, names, title: str | None = None, f_max: float = 100.0):
     title : str, optional
     f_max : float
         Upper end of the frequency axis [Hz].
+    symbols : mapping of str -> str, optional
+        The paper's symbol of each mass's amplitude (mathtext, e.g. ``{"load": "Y_p"}``), used
+        in the panel titles and the amplitude labels.
 
     Returns
     -------
     matplotlib Figure
     """
     f, H = np.asarray(f, dtype=float), np.asarray(H, dtype=float)
+    symbols = dict(symbols or {})
     n = len(names)
     ncols = 2
     nrows = int(math.ceil(n / ncols))
@@ -1695,9 +1701,11 @@ def afr_paper_form(f, H, names, title: str | None = None, f_max: float = 100.0):
         ax.axhline(1.0, **layer_style("car base"))
         ax.set_xlim(float(f.min()), f_max)
         ax.set_ylim(0, top)
-        ax.set_title(f"({'abcdefgh'[i]}) {names[i]}", fontsize=10.5, loc="left")
+        sym = symbols.get(names[i])
+        label = f"{names[i]}, ${sym}$" if sym else names[i]
+        ax.set_title(f"({'abcdefgh'[i]}) {label}", fontsize=10.5, loc="left")
         ax.set_xlabel("$f$ [Hz]")
-        ax.set_ylabel("$Y/Y_0$ [–]")
+        ax.set_ylabel(f"${sym or 'Y'}/Y_0$ [–]")
     if title:
         fig.suptitle(title, fontsize=11)
     return fig
