@@ -93,6 +93,13 @@ def outputs(root: Path) -> dict[str, int]:
     }
 
 
+def tree_bytes(folder: Path) -> dict[str, bytes]:
+    """Every file under ``folder`` with its content."""
+    return {
+        p.relative_to(folder).as_posix(): p.read_bytes() for p in folder.rglob("*") if p.is_file()
+    }
+
+
 def printed_value(path: Path) -> str:
     nb = nbformat.read(path, as_version=4)
     return "".join(o.get("text", "") for c in nb.cells for o in c.get("outputs", [])).strip()
@@ -272,11 +279,17 @@ def test_book_rebuild_tracks_glue_and_fails_on_missing_glue(project, capsys):
         "# Tiny\n\nGone: {glue:text}`build/notebooks/glued.ipynb::nokey:.1f`.\n"
     )
     capsys.readouterr()
+    good = tree_bytes(project / "_build" / "html")
     assert bb.main(["--root", str(project)]) == 1
     err = capsys.readouterr().err
     assert "BOOK BUILD FAILED" in err
     assert "Glue reference 'nokey' not found" in err
-    assert '<span class="glue-missing">' in html.read_text()
+    # the failed build is not published: the previous book stays byte for byte; the failed
+    # pages (with the visible marker) are kept in the staging folder
+    assert "the previous book in _build/html is unchanged" in err
+    assert tree_bytes(project / "_build" / "html") == good
+    staged = project / "_build" / ".staging" / "_build" / "html" / "index.html"
+    assert '<span class="glue-missing">' in staged.read_text()
     # the failed build is remembered: the next build re-reads every page, so it fails again
     assert bb.main(["--root", str(project)]) == 1
     assert "Glue reference 'nokey' not found" in capsys.readouterr().err

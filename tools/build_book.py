@@ -23,9 +23,20 @@ when its notebook was really re-executed; Sphinx's own incremental build then
 re-reads only those pages (and, through ``tools/glue_deps.py``, the pages that
 glue from them).
 
-Runs execute in manifest order, up to ``--jobs`` at a time (default 2). A run
-whose ``depends`` names something under ``build/`` (another run's output) waits
-for every run listed before it.
+Every file a run produces is tracked. A template whose parameters cell defines
+``tables_dir`` is given ``tables_dir = build/.partial/<run>/tables``: it writes
+its tables there, next to its executed notebook, and on success every file of
+that partial folder is moved into place (``build/tables/...``) and recorded in
+the build state with its SHA-256. A recorded file that is missing or changed
+makes its run stale. A run whose ``depends`` names another run's output
+(``build/notebooks/layer_afr_v1.ipynb``) executes after that run, and is stale
+when that output changed. Runs execute in waves of independent runs, up to
+``--jobs`` at a time (default 2); when a run fails, the runs of its wave that
+read the same data are not recorded either, and no later wave starts.
+
+The HTML is built into ``_build/.staging`` and swapped into ``_build/html``
+only when Sphinx succeeded and every figure of the executed notebooks made it
+into the pages: a failed build leaves the previous book untouched.
 """
 
 from __future__ import annotations
@@ -51,7 +62,9 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 STATE_NAME = ".build_state.json"
 RUN_KEYS = {"template", "output", "parameters", "depends", "title"}
-HASH_VERSION = "1"  # bump to invalidate every recorded hash
+HASH_VERSION = "2"  # bump to invalidate every recorded hash
+TABLES_PARAMETER = "tables_dir"  # set by the builder to the run's partial tables folder
+INLINE_BACKEND = "module://matplotlib_inline.backend_inline"
 ANSI = re.compile(r"\x1b\[[0-9;]*[A-Za-z]")
 
 
@@ -71,6 +84,7 @@ class Run:
     parameters: dict = field(default_factory=dict)
     depends: list = field(default_factory=list)
     title: str | None = None  # replaces the notebook's first heading (runs of one template differ)
+    writes_tables: bool = False  # the template's parameters cell defines ``tables_dir``
 
     @property
     def name(self) -> str:
@@ -83,8 +97,49 @@ class Run:
     def reads_build(self) -> bool:
         return any(Path(d).parts[:1] == ("build",) for d in self.depends)
 
+    def run_depends(self) -> list[str]:
+        """The outputs of other runs (paths relative to build/) this run reads."""
+        return [Path(*Path(d).parts[1:]).as_posix() for d in self.depends if _in_build(d)]
+
+    def data_depends(self) -> set[str]:
+        return {d for d in self.depends if not _in_build(d)}
+
+
+def _in_build(dep: str) -> bool:
+    return Path(dep).parts[:1] == ("build",)
+
 
 # ----------------------------------------------------------------------------- manifest
+
+
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """A YAML loader that refuses a key given twice in one mapping (PyYAML keeps the last)."""
+
+
+def _construct_unique_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode, deep=False):
+    seen: dict = {}
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node, deep=True)
+        if key in seen:
+            raise yaml.constructor.ConstructorError(
+                None,
+                None,
+                f"duplicate key {key!r} (first given on line {seen[key] + 1}, "
+                f"again on line {key_node.start_mark.line + 1}); each key may appear once",
+                key_node.start_mark,
+            )
+        seen[key] = key_node.start_mark.line
+    return loader.construct_mapping(node, deep=deep)
+
+
+_UniqueKeyLoader.add_constructor(
+    yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_unique_mapping
+)
+
+
+def load_yaml_unique(text: str):
+    """``yaml.safe_load`` that raises ``yaml.YAMLError`` on a duplicate mapping key."""
+    return yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 (a SafeLoader subclass)
 
 
 def load_manifest(root: Path) -> list[Run]:
@@ -93,7 +148,7 @@ def load_manifest(root: Path) -> list[Run]:
     if not path.exists():
         raise ManifestError(f"{path}: manifest not found")
     try:
-        doc = yaml.safe_load(path.read_text())
+        doc = load_yaml_unique(path.read_text())
     except yaml.YAMLError as exc:
         raise ManifestError(f"{path}: not valid YAML: {exc}") from exc
     if doc is None:
@@ -177,6 +232,11 @@ def load_manifest(root: Path) -> list[Run]:
                 f"{where}: unknown parameter(s) {bad}; the parameters cell of {template} "
                 f"defines {sorted(declared)}"
             )
+        if TABLES_PARAMETER in params:
+            raise ManifestError(
+                f"{where}: parameters.{TABLES_PARAMETER} = {params[TABLES_PARAMETER]!r}; "
+                "the builder sets it (to the run's partial folder): remove it"
+            )
 
         depends = raw.get("depends", [])
         if depends is None:
@@ -190,15 +250,57 @@ def load_manifest(root: Path) -> list[Run]:
                 raise ManifestError(
                     f"{where}: depends entry {dep!r}; expected a path relative to the repository"
                 )
-            if Path(dep).parts[:1] == ("build",):
-                continue  # produced by an earlier run; checked when this run starts
+            if _in_build(dep):
+                continue  # another run's output: checked once every run is read
             if not dependency_files(root, dep):
                 raise ManifestError(f"{where}: depends entry {dep!r} matches no file under {root}")
         title = raw.get("title")
         if title is not None and (not isinstance(title, str) or not title.strip()):
             raise ManifestError(f"{where}: title = {title!r}; expected a non-empty string")
-        runs.append(Run(i, template, output, dict(params), list(depends), title))
+        writes = TABLES_PARAMETER in (declared or {})
+        runs.append(Run(i, template, output, dict(params), list(depends), title, writes))
+    for r in runs:
+        for dep in r.run_depends():
+            if dep not in outputs:
+                raise ManifestError(
+                    f"{path.name}: runs[{r.index}] (template {r.template!r}): depends entry "
+                    f"'build/{dep}' is not the output of any run; a depends entry under build/ "
+                    f"must be another run's output, one of "
+                    f"{sorted('build/' + o for o in outputs)}"
+                )
+            if dep == r.output:
+                raise ManifestError(
+                    f"{path.name}: runs[{r.index}]: depends entry 'build/{dep}' is its own output"
+                )
+    run_levels(runs)  # raises on a cycle
     return runs
+
+
+def run_levels(runs: list[Run]) -> dict[str, int]:
+    """Wave number of each run (by output): 0 for a run reading no other run's output, else one
+    more than the highest wave of the runs it reads. Raises ManifestError on a cycle."""
+    by_output = {r.output: r for r in runs}
+    level: dict[str, int] = {}
+    visiting: list[str] = []
+
+    def visit(r: Run) -> int:
+        if r.output in level:
+            return level[r.output]
+        if r.output in visiting:
+            cycle = visiting[visiting.index(r.output) :] + [r.output]
+            raise ManifestError(
+                "depends: the runs read each other's outputs in a cycle: "
+                + " -> ".join(f"build/{o}" for o in cycle)
+            )
+        visiting.append(r.output)
+        deps = [by_output[d] for d in r.run_depends() if d in by_output]
+        level[r.output] = 1 + max((visit(d) for d in deps), default=-1)
+        visiting.pop()
+        return level[r.output]
+
+    for r in runs:
+        visit(r)
+    return level
 
 
 def notebook_parameters(path: Path) -> dict | None:
@@ -264,12 +366,41 @@ def run_hash(root: Path, run: Run, common: list[Path]) -> str:
 
 
 def load_state(build: Path) -> dict:
+    """The recorded build state; an unreadable or wrongly shaped file is reported and ignored
+    (every run then re-executes), never an error."""
+    path = build / STATE_NAME
     try:
-        state = json.loads((build / STATE_NAME).read_text())
-    except (FileNotFoundError, json.JSONDecodeError):
-        state = {}
+        state = json.loads(path.read_text())
+    except FileNotFoundError:
+        return {"runs": {}}
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        print(f"note: {path} is not valid JSON ({exc}); ignoring it: every run re-executes")
+        return {"runs": {}}
+    problem = _state_problem(state)
+    if problem:
+        print(
+            f"note: {path} has an unexpected shape ({problem}); ignoring it: every run re-executes"
+        )
+        return {"runs": {}}
     state.setdefault("runs", {})
     return state
+
+
+def _state_problem(state) -> str | None:
+    if not isinstance(state, dict):
+        return f"expected a JSON object, got {type(state).__name__}"
+    runs = state.get("runs", {})
+    if not isinstance(runs, dict):
+        return f"'runs' = {runs!r:.60}: expected an object of output -> record"
+    for out, rec in runs.items():
+        if not isinstance(rec, dict) or not isinstance(rec.get("hash"), str):
+            return f"runs[{out!r}] = {rec!r:.60}: expected an object with a string 'hash'"
+        files = rec.get("files", {})
+        if not isinstance(files, dict) or not all(isinstance(v, str) for v in files.values()):
+            return f"runs[{out!r}].files = {files!r:.60}: expected an object of path -> sha256"
+    if not isinstance(state.get("sphinx_ok", False), bool):
+        return f"sphinx_ok = {state['sphinx_ok']!r}: expected true or false"
+    return None
 
 
 def save_state(build: Path, state: dict) -> None:
@@ -277,6 +408,29 @@ def save_state(build: Path, state: dict) -> None:
     tmp = build / (STATE_NAME + ".tmp")
     tmp.write_text(json.dumps(state, indent=1, sort_keys=True))
     os.replace(tmp, build / STATE_NAME)
+
+
+def sha256_file(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def stale_reason(build: Path, run: Run, state: dict, h: str) -> str | None:
+    """Why ``run`` must execute (None when it is up to date): its inputs' hash changed, its
+    output or one of the files it produced is missing, or one of those files was changed."""
+    rec = state["runs"].get(run.output)
+    if not (build / run.output).is_file():
+        return "new" if rec is None else "output missing"
+    if rec is None:
+        return "not recorded"
+    if rec["hash"] != h:
+        return "changed"
+    for rel, digest in sorted(rec.get("files", {}).items()):
+        f = build / rel
+        if not f.is_file():
+            return f"build/{rel} missing"
+        if sha256_file(f) != digest:
+            return f"build/{rel} changed since it was built"
+    return None
 
 
 # ----------------------------------------------------------------------------- execution
@@ -301,12 +455,21 @@ def set_title(path: str, title: str) -> None:
     nbformat.write(nb, path)
 
 
+def kernel_environment() -> None:
+    """Make the kernels started from this process capture figures whatever the caller's
+    ``MPLBACKEND`` (ipykernel keeps a backend it finds set, e.g. ``Agg``, and then no figure is
+    ever captured): the kernel gets matplotlib's inline backend."""
+    os.environ["MPLBACKEND"] = INLINE_BACKEND
+
+
 def execute(
     root: str, template: str, output: str, parameters: dict, partial: str, title: str | None = None
 ) -> dict:
-    """Execute one notebook (in a worker process). Returns a result dict, never raises."""
+    """Execute one notebook (in a worker process) into ``partial``. Returns a result dict, never
+    raises. ``output`` is the final path (only for messages)."""
     import papermill as pm
 
+    kernel_environment()
     t0 = time.monotonic()
     Path(partial).parent.mkdir(parents=True, exist_ok=True)
     try:
@@ -356,6 +519,75 @@ def format_failure(run: Run, res: dict, kept: Path | None) -> str:
     return "\n".join(lines)
 
 
+def partial_dir(build: Path, run: Run) -> Path:
+    """The run's private folder: its notebook and every file it writes go here first."""
+    return build / ".partial" / run.name
+
+
+def run_parameters(root: Path, run: Run) -> dict:
+    """The run's parameters plus, for a template that writes tables, its partial tables folder
+    (relative to the repository root, the kernel's working directory)."""
+    params = dict(run.parameters)
+    if run.writes_tables:
+        tables = partial_dir(root / "build", run) / "tables"
+        params[TABLES_PARAMETER] = tables.relative_to(root).as_posix()
+    return params
+
+
+def produced_files(part: Path) -> list[str]:
+    """Every file under a run's partial folder, relative to it (= relative to build/)."""
+    return sorted(f.relative_to(part).as_posix() for f in part.rglob("*") if f.is_file())
+
+
+def install(build: Path, run: Run, h: str, seconds: float, state: dict) -> list[str]:
+    """Move every file of the run's partial folder into build/, record them with their hashes.
+
+    Files this run produced last time but not now are removed. A file another run already
+    produces is refused (two runs writing one table would publish whichever finished last)."""
+    part = partial_dir(build, run)
+    files = produced_files(part)
+    owners = {
+        rel: out
+        for out, rec in state["runs"].items()
+        if out != run.output
+        for rel in rec.get("files", {})
+    }
+    clash = [f for f in files if f in owners]
+    if clash:
+        raise NotebookFailed(
+            f"FAILED: {run.label()}\n  it wrote build/{clash[0]}, which run build/"
+            f"{owners[clash[0]]} also writes: give the files of each run distinct names"
+        )
+    old = state["runs"].pop(run.output, {}).get("files", {})
+    save_state(build, state)  # a kill while moving leaves the run unrecorded, so stale
+    record = {}
+    for rel in files:
+        target = build / rel
+        target.parent.mkdir(parents=True, exist_ok=True)
+        record[rel] = sha256_file(part / rel)
+        os.replace(part / rel, target)
+    for rel in set(old) - set(record):
+        (build / rel).unlink(missing_ok=True)
+    state["runs"][run.output] = {
+        "hash": h,
+        "template": run.template,
+        "seconds": round(seconds, 2),
+        "files": record,
+    }
+    save_state(build, state)
+    shutil.rmtree(part, ignore_errors=True)
+    return files
+
+
+def plan_waves(runs: list[Run], selected: list[Run]) -> list[list[Run]]:
+    """Group the selected runs into waves: a run comes after every run whose output it reads."""
+    level = run_levels(runs)
+    waves: dict[int, list[Run]] = {}
+    for r in selected:
+        waves.setdefault(level[r.output], []).append(r)
+    return [waves[k] for k in sorted(waves)]
+
+
 def execute_runs(root: Path, runs: list[Run], *, force: bool, only: list[str], jobs: int) -> int:
     """Execute out-of-date runs. Returns the number executed; raises NotebookFailed."""
     build = root / "build"
@@ -365,13 +597,17 @@ def execute_runs(root: Path, runs: list[Run], *, force: bool, only: list[str], j
     if only and not selected:
         names = ", ".join(r.name for r in runs) or "(none)"
         raise ManifestError(f"--only {only}: matches no run; the runs are: {names}")
-
-    # Waves: a run that reads build/ waits for everything before it.
-    waves: list[list[Run]] = []
-    for r in selected:
-        if not waves or r.reads_build():
-            waves.append([])
-        waves[-1].append(r)
+    # A selected run also needs the runs whose outputs it reads (executed only when stale).
+    by_output = {r.output: r for r in runs}
+    needed = {r.output for r in selected}
+    stack = list(selected)
+    while stack:
+        for dep in stack.pop().run_depends():
+            if dep not in needed:
+                needed.add(dep)
+                stack.append(by_output[dep])
+    selected = [r for r in runs if r.output in needed]
+    waves = plan_waves(runs, selected)
 
     executed, n, total = 0, 0, len(selected)
     t_all = time.monotonic()
@@ -381,48 +617,70 @@ def execute_runs(root: Path, runs: list[Run], *, force: bool, only: list[str], j
             for r in wave:
                 n += 1
                 h = run_hash(root, r, common)
-                out = build / r.output
-                recorded = state["runs"].get(r.output, {}).get("hash")
-                if not force and out.is_file() and recorded == h:
+                why = "forced" if force else stale_reason(build, r, state, h)
+                if why is None:
                     print(f"[{n}/{total}] up to date  build/{r.output}", flush=True)
                     continue
-                why = "forced" if force else ("new" if not out.is_file() else "changed")
                 print(f"[{n}/{total}] executing   {r.label()}  [{why}]", flush=True)
-                partial = build / ".partial" / r.output
+                part = partial_dir(build, r)
+                shutil.rmtree(part, ignore_errors=True)  # left over from an interrupted build
+                nb = part / r.output
                 fut = pool.submit(
-                    execute, str(root), r.template, str(out), r.parameters, str(partial), r.title
+                    execute,
+                    str(root),
+                    r.template,
+                    str(build / r.output),
+                    run_parameters(root, r),
+                    str(nb),
+                    r.title,
                 )
-                todo.append((fut, r, h, partial))
-            failure = None
-            for fut, r, h, partial in todo:
+                todo.append((fut, r, h))
+            results = {}
+            for fut, r, _ in todo:
                 if fut.cancelled():
                     continue
-                res = fut.result()
-                if res["ok"]:  # also when another run of this wave failed: the result is valid
-                    out = build / r.output
-                    out.parent.mkdir(parents=True, exist_ok=True)
-                    os.replace(partial, out)
-                    state["runs"][r.output] = {
-                        "hash": h,
-                        "template": r.template,
-                        "seconds": round(res["seconds"], 2),
-                    }
-                    save_state(build, state)
-                    executed += 1
-                    print(f"      done in {res['seconds']:.1f} s: build/{r.output}", flush=True)
-                elif failure is None:
-                    kept = None
-                    if partial.exists():
-                        kept = build / "failed" / r.output
-                        kept.parent.mkdir(parents=True, exist_ok=True)
-                        os.replace(partial, kept)
-                    state["runs"].pop(r.output, None)
-                    save_state(build, state)
-                    failure = format_failure(r, res, kept)
+                results[r.output] = fut.result()
+                if not results[r.output]["ok"]:  # stop: the runs not yet started are skipped
                     for other, *_ in todo:
                         other.cancel()
-            if failure:
-                raise NotebookFailed(failure)
+            todo = [t for t in todo if t[1].output in results]
+            failed = [r for _, r, _ in todo if not results[r.output]["ok"]]
+            # A run sharing data with a failed run is not recorded: that data may be what broke.
+            tainted = {
+                r.output
+                for _, r, _ in todo
+                if r not in failed and any(r.data_depends() & f.data_depends() for f in failed)
+            }
+            for _, r, h in todo:
+                res = results[r.output]
+                if res["ok"] and r.output not in tainted:
+                    install(build, r, h, res["seconds"], state)
+                    executed += 1
+                    print(f"      done in {res['seconds']:.1f} s: build/{r.output}", flush=True)
+                elif res["ok"]:
+                    shutil.rmtree(partial_dir(build, r), ignore_errors=True)
+                    print(
+                        f"      not recorded: build/{r.output} (it reads the same data as a run "
+                        "that failed)",
+                        flush=True,
+                    )
+            if failed:
+                messages = []
+                for r in failed:
+                    part = partial_dir(build, r)
+                    kept = None
+                    if (part / r.output).exists():
+                        kept = build / "failed" / r.output
+                        kept.parent.mkdir(parents=True, exist_ok=True)
+                        os.replace(part / r.output, kept)
+                    shutil.rmtree(part, ignore_errors=True)
+                    messages.append(format_failure(r, results[r.output], kept))
+                if tainted:
+                    messages.append(
+                        "not recorded (they read the same data as a failed run): "
+                        + ", ".join(f"build/{o}" for o in sorted(tainted))
+                    )
+                raise NotebookFailed("\n\n".join(messages))
     shutil.rmtree(build / ".partial", ignore_errors=True)
     print(
         f"notebooks: {executed} executed, {total - executed} up to date "
@@ -446,15 +704,77 @@ def _matches(run: Run, pattern: str) -> bool:
 
 
 WARN = re.compile(r"(WARNING|ERROR|CRITICAL|SEVERE|Exception|Traceback|sphinx-err-)")
+IMAGE_MIMES = ("image/png", "image/svg+xml", "image/jpeg", "image/gif")
+LOST_FIGURE = re.compile(r"^<Figure size [\d.]+x[\d.]+ with \d+ Axes>$")
+HIDDEN_TAGS = {"remove-output", "remove-cell", "remove_output", "remove_cell"}
+STAGING = ".staging"  # under _build/: Sphinx builds here, the book is swapped in on success
 
 
-def build_book(root: Path, *, fresh: bool) -> int:
-    """Run jupyter-book; stream its output into _build/build.log; summarise problems on failure."""
+def notebook_figures(path: Path) -> tuple[int, list[str]]:
+    """(number of image outputs a page shows, figures that were printed instead of captured).
+
+    An output glued with ``display=False`` (scrapbook metadata) or in a cell tagged
+    ``remove-output``/``remove-cell`` is not shown in the notebook's own page and not counted."""
+    nb = json.loads(path.read_text())
+    shown, lost = 0, []
+    for i, cell in enumerate(nb.get("cells", [])):
+        if cell.get("cell_type") != "code":
+            continue
+        if HIDDEN_TAGS & set(cell.get("metadata", {}).get("tags", [])):
+            continue
+        for out in cell.get("outputs", []):
+            data = out.get("data", {})
+            text = data.get("text/plain", "")
+            text = "".join(text) if isinstance(text, list) else text
+            if not any(m in data for m in IMAGE_MIMES):
+                if LOST_FIGURE.match(text.strip()):
+                    lost.append(f"cell {i}: {text.strip()}")
+                continue
+            if "scrapbook" not in out.get("metadata", {}):
+                shown += 1
+    return shown, lost
+
+
+def check_figures(root: Path, runs: list[Run], html: Path) -> list[str]:
+    """Every figure of the executed notebooks is in the HTML: a figure printed as
+    ``<Figure size ...>`` (never captured: e.g. the kernel ran a non-inline backend) or a page
+    with fewer images than its notebook's image outputs is a problem."""
+    problems = []
+    for r in runs:
+        nb = root / "build" / r.output
+        page = html / "build" / Path(r.output).with_suffix(".html")
+        if not nb.is_file():
+            continue
+        shown, lost = notebook_figures(nb)
+        for what in lost:
+            problems.append(
+                f"build/{r.output}, {what}: a figure that was not captured as an image "
+                f"(does the kernel use the inline backend? MPLBACKEND = "
+                f"{os.environ.get('MPLBACKEND', '(unset)')!r} in this shell)"
+            )
+        if page.is_file():
+            imgs = len(re.findall(r"<img\b", page.read_text(errors="replace")))
+            if imgs < shown:
+                problems.append(
+                    f"{page.relative_to(html)}: {imgs} image(s) in the page but build/{r.output} "
+                    f"has {shown} image output(s)"
+                )
+    return problems
+
+
+def build_book(root: Path, *, fresh: bool, runs: list[Run] | None = None) -> int:
+    """Run jupyter-book into _build/.staging; swap the HTML into _build/html only on success.
+
+    Output streams into _build/build.log; problems are summarised on failure, and the previous
+    _build/html is then left exactly as it was."""
     jb = Path(sys.executable).with_name("jupyter-book")
+    staging = root / "_build" / STAGING
     cmd = [
         str(jb) if jb.exists() else "jupyter-book",
         "build",
         str(root),
+        "--path-output",
+        str(staging),
         "-W",
         "-n",
         "--keep-going",
@@ -482,11 +802,19 @@ def build_book(root: Path, *, fresh: bool) -> int:
                 sys.stdout.flush()
         rc = proc.wait()
     secs = time.monotonic() - t0
+    new_html = staging / "_build" / "html"
+    if rc == 0:
+        figures = check_figures(root, runs or [], new_html)
+        if figures:
+            problems += ["missing figure: " + p for p in figures]
+            rc = 1
     state = load_state(root / "build")
     state["sphinx_ok"] = rc == 0
     save_state(root / "build", state)
+    html = root / "_build" / "html"
     if rc == 0:
-        print(f"book built in {secs:.1f} s: {root / '_build' / 'html' / 'index.html'}", flush=True)
+        swap_in(new_html, html)
+        print(f"book built in {secs:.1f} s: {html / 'index.html'}", flush=True)
         return 0
     print("\n" + "=" * 78, file=sys.stderr)
     print(f"BOOK BUILD FAILED (exit {rc}, {secs:.1f} s). Warnings and errors:", file=sys.stderr)
@@ -497,8 +825,28 @@ def build_book(root: Path, *, fresh: bool) -> int:
         if f.is_file():
             print(f"\n--- {f} ---\n{f.read_text()[-4000:]}", file=sys.stderr)
     print(f"full log: {log_path}", file=sys.stderr)
+    kept = "the previous book in _build/html is unchanged" if html.is_dir() else "no book yet"
+    print(
+        f"{kept}; the failed pages are in {new_html} for inspection. Fix the warnings above "
+        "(each names its page and line) and run `make book` again.",
+        file=sys.stderr,
+    )
     print("=" * 78, file=sys.stderr)
     return rc or 1
+
+
+def swap_in(new_html: Path, html: Path) -> None:
+    """Replace ``html`` by a copy of ``new_html`` with two renames (the copy keeps the staging
+    build complete for Sphinx's next incremental build)."""
+    fresh = html.with_name(".html.new")
+    old = html.with_name(".html.old")
+    for d in (fresh, old):
+        shutil.rmtree(d, ignore_errors=True)
+    shutil.copytree(new_html, fresh, symlinks=True)
+    if html.exists():
+        os.rename(html, old)
+    os.rename(fresh, html)
+    shutil.rmtree(old, ignore_errors=True)
 
 
 def _progress(line: str) -> bool:
@@ -564,10 +912,12 @@ def _main(args: argparse.Namespace, root: Path) -> int:
         if args.list:
             state, common = load_state(root / "build"), common_inputs(root)
             for r in runs:
-                ok = (root / "build" / r.output).is_file() and state["runs"].get(r.output, {}).get(
-                    "hash"
-                ) == run_hash(root, r, common)
-                print(f"{'up to date' if ok else 'STALE     '}  {r.name:40s} {r.label()}")
+                try:
+                    why = stale_reason(root / "build", r, state, run_hash(root, r, common))
+                except ManifestError:
+                    why = "an input from build/ is missing"
+                status = "up to date" if why is None else "STALE     "
+                print(f"{status}  {r.name:40s} {r.label()}" + (f"  [{why}]" if why else ""))
             return 0
         execute_runs(root, runs, force=args.force, only=args.only, jobs=args.jobs)
     except ManifestError as exc:
@@ -580,7 +930,7 @@ def _main(args: argparse.Namespace, root: Path) -> int:
     if args.no_book:
         return 0
     fresh = not load_state(root / "build").get("sphinx_ok", False)
-    rc = build_book(root, fresh=fresh)
+    rc = build_book(root, fresh=fresh, runs=runs)
     print(f"total {time.monotonic() - t0:.1f} s", flush=True)
     return rc
 
