@@ -680,6 +680,7 @@ def execute_runs(root: Path, runs: list[Run], *, force: bool, only: list[str], j
                         "not recorded (they read the same data as a failed run): "
                         + ", ".join(f"build/{o}" for o in sorted(tainted))
                     )
+                shutil.rmtree(build / ".partial", ignore_errors=True)
                 raise NotebookFailed("\n\n".join(messages))
     shutil.rmtree(build / ".partial", ignore_errors=True)
     print(
