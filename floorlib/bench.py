@@ -19,13 +19,13 @@ Everything is in SI units: s, kg, m/s^2 (or any amplitude unit: only ratios are 
 
 from __future__ import annotations
 
-import csv
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 import pint
 from scipy import optimize, signal
+
+from .tables import Column, TableError, read_table
 
 __all__ = [
     "FreeOscillation",
@@ -1160,32 +1160,29 @@ class BenchTable:
     text: dict = field(repr=False)
 
 
-_TABLE_COLUMNS = {"t": "s", "T": "s", "A": "m/s^2", "ratio": "dimensionless"}
-
-
-def _read_csv(path) -> list:
-    p = Path(path)
-    if not p.is_file():
-        raise ValueError(f"path must be an existing CSV file, got {str(path)!r}")
-    lines = [ln for ln in p.read_text().splitlines() if ln.strip() and not ln.startswith("#")]
-    return list(csv.reader(lines))
-
-
-def _unit_factor(field_name: str, unit: str, expected: str) -> float:
-    try:
-        q = _UREG.Quantity(1.0, unit)
-    except Exception:
-        raise ValueError(f"{field_name}: unknown unit {unit!r}") from None
-    if not q.is_compatible_with(expected):
-        raise ValueError(f"{field_name}: unit {unit!r} is not compatible with {expected!r}")
-    return float(q.to(expected).magnitude)
+_TABLE_COLUMNS = (
+    Column("column", "integer"),
+    Column("t", unit="s"),
+    Column("T", unit="s"),
+    Column("A", unit="m/s^2", blank="trailing"),  # Table 2 prints 9 amplitudes for 10 peaks
+    Column("ratio", unit="dimensionless", blank="trailing"),
+)
+_PRINTED_COLUMNS = (
+    Column("key", "text"),
+    Column("value"),
+    Column("unit", "text"),
+    Column("source", "text"),
+)
 
 
 def load_table(path) -> BenchTable:
     """Load a printed bench table (``data/bench_table1.csv`` or ``bench_table2.csv``).
 
-    The header names each column with its unit in brackets, ``t [s]``, ``A [mm/s^2]``; units are
-    checked with pint and values converted to SI.
+    The header is ``column, t [s], T [s], A [unit], ratio [1]``: each number column with its unit
+    in brackets, checked with pint and converted to SI. The table is read by the strict loader
+    `floorlib.tables.read_table`: a blank cell (except at the end of ``A`` and ``ratio``, where
+    Table 2 prints fewer values), a short or long row, a repeated row or a non-numeric cell is
+    refused with the file, line, column and value.
 
     Parameters
     ----------
@@ -1195,31 +1192,24 @@ def load_table(path) -> BenchTable:
     Returns
     -------
     BenchTable
+        ``amplitudes`` and ``ratios`` are NaN only in the declared trailing blanks (use
+        ``Table.printed`` semantics: the printed values are the leading non-NaN ones).
+
+    Raises
+    ------
+    floorlib.tables.TableError
+        A ``ValueError`` naming the file, line, column and value.
     """
-    rows = _read_csv(path)
-    header, body = rows[0], rows[1:]
-    out, text = {}, {}
-    for j, name in enumerate(header):
-        label, _, unit = name.partition("[")
-        label, unit = label.strip(), unit.rstrip("]").strip()
-        col = [r[j].strip() if j < len(r) else "" for r in body]
-        if label == "column":
-            continue
-        if label not in _TABLE_COLUMNS:
-            raise ValueError(f"{path}: unknown column {name!r}; expected {sorted(_TABLE_COLUMNS)}")
-        factor = _unit_factor(
-            f"{path}: column {name!r}", unit or "dimensionless", _TABLE_COLUMNS[label]
-        )
-        values = np.array([float(v) if v else np.nan for v in col]) * factor
-        out[label], text[label] = values, col
-    missing = sorted(set(_TABLE_COLUMNS) - set(out))
-    if missing:
-        raise ValueError(f"{path}: missing columns {missing}")
-    return BenchTable(out["t"], out["T"], out["A"], out["ratio"], text)
+    t = read_table(path, _TABLE_COLUMNS, unique=("column",))
+    text = {c.name: t.text[c.name] for c in _TABLE_COLUMNS[1:]}
+    return BenchTable(t["t"], t["T"], t["A"], t["ratio"], text)
 
 
 def load_printed(path) -> dict:
     """Load the paper's printed summary values (``data/bench_printed.csv``).
+
+    Read by the strict loader `floorlib.tables.read_table` (every cell present, every value a
+    finite number, every key once); every unit is checked with pint.
 
     Parameters
     ----------
@@ -1231,22 +1221,30 @@ def load_printed(path) -> dict:
     dict of str -> dict
         ``key -> {"text": printed string, "value": float in the printed unit, "unit": str,
         "source": str, "si": float in SI base units}``.
+
+    Raises
+    ------
+    floorlib.tables.TableError
+        A ``ValueError`` naming the file, line, column and value.
     """
-    rows = _read_csv(path)
-    header = [h.strip() for h in rows[0]]
-    if header != ["key", "value", "unit", "source"]:
-        raise ValueError(f"{path}: header must be key,value,unit,source, got {header!r}")
+    t = read_table(path, _PRINTED_COLUMNS, unique=("key",))
     out = {}
-    for key, value, unit, source in rows[1:]:
-        try:
-            v = float(value)
-        except ValueError:
-            raise ValueError(f"{path}: {key}: value must be a number, got {value!r}") from None
+    for i, key in enumerate(t["key"]):
+        v, unit = float(t["value"][i]), t["unit"][i]
         try:
             si = _UREG.Quantity(v, unit).to_base_units().magnitude
         except Exception:
-            raise ValueError(f"{path}: {key}: unknown unit {unit!r}") from None
-        out[key] = {"text": value, "value": v, "unit": unit, "source": source, "si": float(si)}
+            raise TableError(
+                f"{t.path}, line {t.lines[i]}, column 'unit': value {unit!r}: "
+                "expected a unit pint knows"
+            ) from None
+        out[key] = {
+            "text": t.text["value"][i],
+            "value": v,
+            "unit": unit,
+            "source": t["source"][i],
+            "si": float(si),
+        }
     return out
 
 

@@ -429,15 +429,22 @@ def table3(path: str | Path | None = None) -> dict[str, np.ndarray]:
     dict
         ``"frequency"`` [Hz] (nominal band centres) and the factors ``"Wk"``, ``"Wd"``
         [dimensionless] (the printed values divided by 1000).
+
+    Raises
+    ------
+    floorlib.tables.TableError
+        A blank, non-numeric or repeated cell, or a short or long row, with file, line and column.
     """
+    from .tables import Column, read_table
+
     path = Path(path) if path is not None else TABLE3_PATH
-    lines = [line for line in Path(path).read_text().splitlines() if not line.startswith("#")]
-    data = np.genfromtxt(lines, delimiter=",", names=True)
-    expected = ("frequency_Hz", "Wk_x1000", "Wd_x1000")
-    if data.dtype.names != expected:
-        raise ValueError(f"{path}: columns {data.dtype.names}, expected {expected}")
+    t = read_table(
+        path,
+        [Column("frequency_Hz"), Column("Wk_x1000"), Column("Wd_x1000")],
+        unique=("frequency_Hz",),
+    )
     return {
-        "frequency": np.asarray(data["frequency_Hz"], dtype=float),
-        "Wk": np.asarray(data["Wk_x1000"], dtype=float) / 1000.0,
-        "Wd": np.asarray(data["Wd_x1000"], dtype=float) / 1000.0,
+        "frequency": t["frequency_Hz"],
+        "Wk": t["Wk_x1000"] / 1000.0,
+        "Wd": t["Wd_x1000"] / 1000.0,
     }
