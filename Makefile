@@ -4,22 +4,29 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: help book book-full test lint format bench check-html clean
+.PHONY: help book book-full run test lint format bench check-html clean
 
 help:  ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/' | expand -t 14
 
+# Two first builds started at once: flock makes the second wait, then it finds the stamp fresh.
 $(STAMP): environment.txt pyproject.toml
-	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r environment.txt
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
-	touch $(STAMP)
+	@flock $(VENV).lock sh -ec '\
+	  if [ -f $(STAMP) ] && [ $(STAMP) -nt environment.txt ] && [ $(STAMP) -nt pyproject.toml ]; then \
+	    echo "$(VENV) was just set up by another make"; exit 0; fi; \
+	  test -x $(BIN)/python || $(PYTHON) -m venv $(VENV); \
+	  $(BIN)/python -m pip install --quiet --disable-pip-version-check -r environment.txt; \
+	  $(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .; \
+	  touch $(STAMP)'
 
 book: $(STAMP)  ## execute the changed notebooks with papermill, build the HTML book into _build/html
 	$(BIN)/python tools/build_book.py $(ARGS)
 
 book-full: $(STAMP)  ## re-execute every notebook, then build the book
 	$(BIN)/python tools/build_book.py --force
+
+run: $(STAMP)  ## run one notebook: make run NB=notebooks/layer_afr.ipynb P="variant=1 mp=300" [OUT=x.ipynb]
+	$(BIN)/python tools/run_notebook.py $(NB) $(P) $(if $(OUT),-o $(OUT))
 
 test: $(STAMP)  ## lint and run the test suite
 	$(BIN)/ruff check .

@@ -60,4 +60,4 @@ runs:
   - template: notebooks/performance.ipynb
     output: notebooks/performance.ipynb
     parameters: {}
-    depends: [data/performance_full_size.json]
+    depends: [data/performance_full_size.json, data/floor_parameters.yml]

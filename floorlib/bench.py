@@ -1159,6 +1159,17 @@ class BenchTable:
     ratios: np.ndarray
     text: dict = field(repr=False)
 
+    @property
+    def printed_amplitudes(self) -> np.ndarray:
+        """The amplitudes the paper prints [m/s^2]: `amplitudes` without the trailing blanks
+        (the loader refuses any other blank, so nothing else is left out)."""
+        return self.amplitudes[: sum(1 for s in self.text["A"] if s)]
+
+    @property
+    def printed_ratios(self) -> np.ndarray:
+        """The ratios the paper prints [dimensionless], without the trailing blanks."""
+        return self.ratios[: sum(1 for s in self.text["ratio"] if s)]
+
 
 _TABLE_COLUMNS = (
     Column("column", "integer"),

@@ -173,5 +173,9 @@ def _load_cached(path: Path, _mtime: int) -> ParameterFile:
             name: _parse_parameter(name, e, f"preset {preset}: ")
             for name, e in (overrides or {}).items()
         }
-    variants = {int(k): v for k, v in raw["variants"].items()}
+    variants = {}
+    for k, v in (raw["variants"] or {}).items():
+        if isinstance(k, bool) or not (isinstance(k, int) or str(k).strip().isdigit()):
+            raise ValueError(f"{path}: variants: key {k!r}; expected a variant number (1, 2, ...)")
+        variants[int(k)] = v
     return ParameterFile(parameters=parameters, variants=variants, presets=presets, path=path)

@@ -189,3 +189,11 @@ def test_a_blank_bench_cell_stops_the_build_and_records_nothing(tmp_path, capsys
     assert f"bench_table2.csv, line {line}, column 'A': value '' (a blank cell)" in err
     assert bb.load_state(tmp_path / "build")["runs"] == {}
     assert not (tmp_path / "build" / "notebooks").exists()
+
+
+def test_bench_table_printed_values_leave_out_only_the_trailing_blanks():
+    t = bench.load_table(DATA / "bench_table2.csv")
+    rows = _csv_rows(DATA / "bench_table2.csv")
+    assert t.printed_amplitudes.tolist() == [float(r[3]) for r in rows if r[3]]
+    assert t.printed_ratios.tolist() == [float(r[4]) for r in rows if r[4]]
+    assert len(t.printed_amplitudes) == 9 and len(t.times) == 10  # as the paper prints

@@ -20,8 +20,8 @@ page has loaded and MathJax has finished typesetting, a page fails if it has
 - an uncaught JavaScript exception.
 
 It prints each problem as ``page: kind: detail`` and exits 1 if there is any.
-Chromium is Debian's ``chromium``: installed with apt-get when missing (as root), or
-named with ``--chromium PATH`` / ``$CHROMIUM``.
+Chromium is Debian's ``chromium``, or named with ``--chromium PATH`` / ``$CHROMIUM``; when it is
+missing it is installed with apt-get (as root) only if ``FLOORBOOK_INSTALL_CHROMIUM=1`` (CI).
 """
 
 from __future__ import annotations
@@ -171,13 +171,23 @@ class Problem:
 # ----------------------------------------------------------------------------- chromium
 
 
-def find_chromium(explicit: str | None = None, install: bool = True) -> str:
-    """Path of a Chromium binary; install Debian's chromium with apt-get if there is none."""
+INSTALL_ENV = "FLOORBOOK_INSTALL_CHROMIUM"  # "1": apt-get install chromium when missing (CI)
+
+
+def find_chromium(explicit: str | None = None, install: bool | None = None) -> str:
+    """Path of a Chromium binary. When there is none, Debian's chromium is installed with apt-get
+    only if asked: ``install=True`` or ``FLOORBOOK_INSTALL_CHROMIUM=1`` (which ``.ci/run`` sets)."""
     for cand in (explicit, os.environ.get("CHROMIUM"), "chromium", "chromium-browser"):
         if cand and shutil.which(cand):
             return shutil.which(cand)
+    if install is None:
+        install = os.environ.get(INSTALL_ENV, "") == "1"
     if not install:
-        raise RuntimeError("chromium not found")
+        raise RuntimeError(
+            "chromium not found. Install Debian's chromium (`sudo apt-get install chromium`), "
+            "or name a binary with --chromium PATH or CHROMIUM=PATH, or let this tool install it "
+            f"with apt-get (as root) by setting {INSTALL_ENV}=1"
+        )
     if os.geteuid() != 0:
         raise RuntimeError(
             "chromium not found and not root: install it with `sudo apt-get install chromium` "

@@ -613,8 +613,7 @@ def _t1_amplitudes():
 
 
 def _t2_amplitudes() -> np.ndarray:
-    a = _table(2).amplitudes
-    return a[~np.isnan(a)]
+    return _table(2).printed_amplitudes  # the loader refuses a blank anywhere but the end
 
 
 @functools.lru_cache(maxsize=1)
