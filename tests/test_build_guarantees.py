@@ -297,7 +297,15 @@ def test_a_figure_not_captured_or_not_published_fails_the_check(tmp_path):
     ]
     img = nbformat.v4.new_code_cell("plt.show()")
     img.outputs = [nbformat.v4.new_output("display_data", {"image/png": "iVBORw0KGgo="})]
-    nb.cells = [cell, img]
+    agg = nbformat.v4.new_code_cell("plt.show()")
+    agg.outputs = [
+        nbformat.v4.new_output(
+            "stream",
+            name="stderr",
+            text="UserWarning: FigureCanvasAgg is non-interactive, and thus cannot be shown\n",
+        )
+    ]
+    nb.cells = [cell, img, agg]
     (tmp_path / "build" / "notebooks").mkdir(parents=True)
     nbformat.write(nb, tmp_path / "build" / "notebooks" / "f.ipynb")
     page = tmp_path / "html" / "build" / "notebooks" / "f.html"
@@ -305,11 +313,12 @@ def test_a_figure_not_captured_or_not_published_fails_the_check(tmp_path):
     page.write_text("<html><body><p>no image</p></body></html>")
     run = bb.Run(0, "notebooks/f.ipynb", "notebooks/f.ipynb")
     problems = bb.check_figures(tmp_path, [run], tmp_path / "html")
-    assert len(problems) == 2
+    assert len(problems) == 3
     assert "cell 0: <Figure size 640x480 with 1 Axes>" in problems[0]
-    assert "0 image(s) in the page but build/notebooks/f.ipynb has 1 image output(s)" in problems[1]
+    assert "cell 2: a figure shown with a non-interactive backend" in problems[1]
+    assert "0 image(s) in the page but build/notebooks/f.ipynb has 1 image output(s)" in problems[2]
     page.write_text('<html><body><img src="x.png"/></body></html>')
-    assert len(bb.check_figures(tmp_path, [run], tmp_path / "html")) == 1
+    assert len(bb.check_figures(tmp_path, [run], tmp_path / "html")) == 2
 
 
 # --------------------------------------------------------------------------- interrupted build
@@ -370,3 +379,28 @@ def test_a_build_killed_midway_and_rerun_equals_a_clean_build(tproject, tmp_path
     assert (tproject / "build" / "tables" / "slow.csv").read_text() == "finished\n"
     again = subprocess.run([*cmd, "--root", str(tproject)], capture_output=True, text=True)
     assert "notebooks: 0 executed, 3 up to date" in again.stdout
+
+
+def test_with_mplbackend_agg_the_book_pages_show_the_figures(tproject, monkeypatch, capsys):
+    """The whole chain under MPLBACKEND=Agg: the notebook page of the HTML book has its figure."""
+    from test_build_book import BOOK_CONFIG
+
+    shutil.copytree(
+        REPO / "tools", tproject / "tools", ignore=shutil.ignore_patterns("__pycache__")
+    )
+    (tproject / "_config.yml").write_text(BOOK_CONFIG)
+    (tproject / "_toc.yml").write_text(
+        "format: jb-book\nroot: index\nchapters:\n  - file: build/notebooks/fig\n"
+    )
+    (tproject / "index.md").write_text("# Tiny\n\nA page.\n")
+    write_notebook(tproject / "notebooks" / "fig.ipynb", FIGURE_CELL)
+    nb = nbformat.read(tproject / "notebooks/fig.ipynb", as_version=4)
+    nb.cells.insert(0, nbformat.v4.new_markdown_cell("# A figure"))
+    nbformat.write(nb, tproject / "notebooks/fig.ipynb")
+    write_manifest(
+        tproject, {"runs": [{"template": "notebooks/fig.ipynb", "output": "notebooks/fig.ipynb"}]}
+    )
+    monkeypatch.setenv("MPLBACKEND", "Agg")
+    assert bb.main(["--root", str(tproject)]) == 0, capsys.readouterr()
+    page = (tproject / "_build" / "html" / "build" / "notebooks" / "fig.html").read_text()
+    assert page.count("<img") == 1

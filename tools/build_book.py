@@ -707,6 +707,7 @@ def _matches(run: Run, pattern: str) -> bool:
 WARN = re.compile(r"(WARNING|ERROR|CRITICAL|SEVERE|Exception|Traceback|sphinx-err-)")
 IMAGE_MIMES = ("image/png", "image/svg+xml", "image/jpeg", "image/gif")
 LOST_FIGURE = re.compile(r"^<Figure size [\d.]+x[\d.]+ with \d+ Axes>$")
+NOT_SHOWN = "is non-interactive, and thus cannot be shown"  # matplotlib's warning (e.g. Agg)
 HIDDEN_TAGS = {"remove-output", "remove-cell", "remove_output", "remove_cell"}
 STAGING = ".staging"  # under _build/: Sphinx builds here, the book is swapped in on success
 
@@ -724,6 +725,9 @@ def notebook_figures(path: Path) -> tuple[int, list[str]]:
         if HIDDEN_TAGS & set(cell.get("metadata", {}).get("tags", [])):
             continue
         for out in cell.get("outputs", []):
+            if out.get("output_type") == "stream" and NOT_SHOWN in "".join(out.get("text", "")):
+                lost.append(f"cell {i}: a figure shown with a non-interactive backend")
+                continue
             data = out.get("data", {})
             text = data.get("text/plain", "")
             text = "".join(text) if isinstance(text, list) else text
