@@ -7,6 +7,8 @@ midway. Each test starts real kernels; together they take about a minute.
 
 from __future__ import annotations
 
+import base64
+import hashlib
 import json
 import os
 import shutil
@@ -214,7 +216,9 @@ def test_a_run_reading_another_runs_output_runs_after_it_and_follows_it(tproject
     write_manifest(tproject, m)
     assert build(tproject, "--jobs", "2") == 0
     out = capsys.readouterr().out
-    assert out.index("done in") < out.index("executing   notebooks/reader.ipynb")
+    assert out.index("recorded: build/notebooks/table_b") < out.index(
+        "executing   notebooks/reader"
+    )
     assert printed_value(tproject / "build/notebooks/reader.ipynb") == "15.0"
     # the output it reads changes -> it re-runs; the other table run does not
     (tproject / "data" / "b.txt").write_text("7\n")
@@ -282,8 +286,8 @@ def test_figures_are_captured_whatever_the_callers_mplbackend(tproject, monkeypa
     )
     monkeypatch.setenv("MPLBACKEND", "Agg")
     assert build(tproject) == 0
-    shown, lost = bb.notebook_figures(tproject / "build" / "notebooks" / "fig.ipynb")
-    assert (shown, lost) == (1, [])
+    figures, lost = bb.notebook_figures(tproject / "build" / "notebooks" / "fig.ipynb")
+    assert (len(figures), lost) == (1, [])
     assert os.environ["MPLBACKEND"] == "Agg"  # the caller's environment is left alone
 
 
@@ -295,8 +299,17 @@ def test_a_figure_not_captured_or_not_published_fails_the_check(tmp_path):
             "execute_result", {"text/plain": "<Figure size 640x480 with 1 Axes>"}, execution_count=1
         )
     ]
+    png = b"\x89PNG\r\n\x1a\n tiny"  # the bytes do not matter, only their hash
     img = nbformat.v4.new_code_cell("plt.show()")
-    img.outputs = [nbformat.v4.new_output("display_data", {"image/png": "iVBORw0KGgo="})]
+    img.outputs = [
+        nbformat.v4.new_output(
+            "display_data",
+            {"application/papermill.record/image/png": base64.b64encode(png).decode()},
+            metadata={
+                "scrapbook": {"name": "fig-x", "mime_prefix": "application/papermill.record/"}
+            },
+        )
+    ]
     agg = nbformat.v4.new_code_cell("plt.show()")
     agg.outputs = [
         nbformat.v4.new_output(
@@ -308,16 +321,20 @@ def test_a_figure_not_captured_or_not_published_fails_the_check(tmp_path):
     nb.cells = [cell, img, agg]
     (tmp_path / "build" / "notebooks").mkdir(parents=True)
     nbformat.write(nb, tmp_path / "build" / "notebooks" / "f.ipynb")
-    page = tmp_path / "html" / "build" / "notebooks" / "f.html"
+    page = tmp_path / "html" / "book" / "page.html"
     page.parent.mkdir(parents=True)
-    page.write_text("<html><body><p>no image</p></body></html>")
+    page.write_text('<html><body><img src="../_images/other.png"/></body></html>')
     run = bb.Run(0, "notebooks/f.ipynb", "notebooks/f.ipynb")
     problems = bb.check_figures(tmp_path, [run], tmp_path / "html")
-    assert len(problems) == 3
-    assert "cell 0: <Figure size 640x480 with 1 Axes>" in problems[0]
+    assert len(problems) == 3, problems
+    assert (
+        "cell 0: <Figure size 640x480 with 1 Axes>: a figure that was not captured" in problems[0]
+    )
     assert "cell 2: a figure shown with a non-interactive backend" in problems[1]
-    assert "0 image(s) in the page but build/notebooks/f.ipynb has 1 image output(s)" in problems[2]
-    page.write_text('<html><body><img src="x.png"/></body></html>')
+    assert "cell 1 (glue key 'fig-x'): a figure that no page of the book shows" in problems[2]
+    # published under myst-nb's name for it (the SHA-256 of its bytes): that problem is gone
+    name = hashlib.sha256(png).hexdigest()
+    page.write_text(f'<html><body><img src="../_images/{name}.png"/></body></html>')
     assert len(bb.check_figures(tmp_path, [run], tmp_path / "html")) == 2
 
 

@@ -16,11 +16,11 @@ The manifest ``book/manifest.yml`` lists every notebook execution::
 
 Incremental: ``build/.build_state.json`` records, per output, a hash of the
 template, the parameters, the ``depends`` files, every ``floorlib/**/*.py`` and
-``environment.txt``. A run executes only when that hash changed or its output is
-missing. A notebook is executed into ``build/.partial/`` and moved into place only
+``environment.txt``, and the SHA-256 of every file the run produced. A run
+executes only when that hash changed or one of those files is missing or changed. A notebook is executed into ``build/.partial/`` and moved into place only
 when it succeeded, so an output file is rewritten (and its mtime changes) only
 when its notebook was really re-executed; Sphinx's own incremental build then
-re-reads only those pages (and, through ``tools/glue_deps.py``, the pages that
+re-reads only those pages (and, through ``tools/book_ext.py``, the pages that
 glue from them).
 
 Every file a run produces is tracked. A template whose parameters cell defines
@@ -42,6 +42,7 @@ into the pages: a failed build leaves the previous book untouched.
 from __future__ import annotations
 
 import argparse
+import base64
 import concurrent.futures as cf
 import contextlib
 import fcntl
@@ -93,9 +94,6 @@ class Run:
     def label(self) -> str:
         params = ", ".join(f"{k}={v!r}" for k, v in self.parameters.items())
         return f"{self.template} -> build/{self.output}" + (f" ({params})" if params else "")
-
-    def reads_build(self) -> bool:
-        return any(Path(d).parts[:1] == ("build",) for d in self.depends)
 
     def run_depends(self) -> list[str]:
         """The outputs of other runs (paths relative to build/) this run reads."""
@@ -636,12 +634,16 @@ def execute_runs(root: Path, runs: list[Run], *, force: bool, only: list[str], j
                 )
                 todo.append((fut, r, h))
             results = {}
-            for fut, r, _ in todo:
+            run_of = {fut: r for fut, r, _ in todo}
+            for fut in cf.as_completed(run_of):
                 if fut.cancelled():
                     continue
-                results[r.output] = fut.result()
-                if not results[r.output]["ok"]:  # stop: the runs not yet started are skipped
-                    for other, *_ in todo:
+                r, res = run_of[fut], fut.result()
+                results[r.output] = res
+                status = "finished" if res["ok"] else "FAILED  "
+                print(f"      {status} in {res['seconds']:.1f} s: build/{r.output}", flush=True)
+                if not res["ok"]:  # stop: the runs not yet started are skipped
+                    for other in run_of:
                         other.cancel()
             todo = [t for t in todo if t[1].output in results]
             failed = [r for _, r, _ in todo if not results[r.output]["ok"]]
@@ -656,7 +658,7 @@ def execute_runs(root: Path, runs: list[Run], *, force: bool, only: list[str], j
                 if res["ok"] and r.output not in tainted:
                     install(build, r, h, res["seconds"], state)
                     executed += 1
-                    print(f"      done in {res['seconds']:.1f} s: build/{r.output}", flush=True)
+                    print(f"      recorded: build/{r.output}", flush=True)
                 elif res["ok"]:
                     shutil.rmtree(partial_dir(build, r), ignore_errors=True)
                     print(
@@ -705,64 +707,88 @@ def _matches(run: Run, pattern: str) -> bool:
 
 
 WARN = re.compile(r"(WARNING|ERROR|CRITICAL|SEVERE|Exception|Traceback|sphinx-err-)")
-IMAGE_MIMES = ("image/png", "image/svg+xml", "image/jpeg", "image/gif")
+IMAGE_MIMES = ("image/png", "image/jpeg", "image/gif", "image/svg+xml")
 LOST_FIGURE = re.compile(r"^<Figure size [\d.]+x[\d.]+ with \d+ Axes>$")
 NOT_SHOWN = "is non-interactive, and thus cannot be shown"  # matplotlib's warning (e.g. Agg)
-HIDDEN_TAGS = {"remove-output", "remove-cell", "remove_output", "remove_cell"}
 STAGING = ".staging"  # under _build/: Sphinx builds here, the book is swapped in on success
+GLUE_PREFIX = "application/papermill.record/"  # myst-nb's prefix of a glued, hidden output
+PUBLISHED_IMAGE = re.compile(r"_images/([0-9a-f]{64})\.")
 
 
-def notebook_figures(path: Path) -> tuple[int, list[str]]:
-    """(number of image outputs a page shows, figures that were printed instead of captured).
+def _image_hashes(data: dict) -> set[str]:
+    """SHA-256 of each image of one output, as myst-nb names the file it writes (the bytes of
+    a base64 image, the text of an SVG); a glued output's ``application/papermill.record/``
+    prefix is ignored."""
+    hashes = set()
+    for mime, content in data.items():
+        mime = mime.removeprefix(GLUE_PREFIX)
+        if mime not in IMAGE_MIMES:
+            continue
+        text = "".join(content) if isinstance(content, list) else content
+        if mime == "image/svg+xml":
+            raw = os.linesep.join(text.splitlines()).encode()
+        else:
+            raw = base64.b64decode(text)
+        hashes.add(hashlib.sha256(raw).hexdigest())
+    return hashes
 
-    An output glued with ``display=False`` (scrapbook metadata) or in a cell tagged
-    ``remove-output``/``remove-cell`` is not shown in the notebook's own page and not counted."""
+
+def notebook_figures(path: Path) -> tuple[list[tuple[str, set[str]]], list[str]]:
+    """The figures of an executed notebook, and the figures it printed instead of capturing.
+
+    Returns ``([(where, hashes), ...], [where, ...])``: one entry per output holding an image
+    (shown or glued; ``where`` names the cell and the glue key), and one per figure printed as
+    ``<Figure size ...>`` or shown with a non-interactive backend (never captured)."""
     nb = json.loads(path.read_text())
-    shown, lost = 0, []
+    figures, lost = [], []
     for i, cell in enumerate(nb.get("cells", [])):
         if cell.get("cell_type") != "code":
             continue
-        if HIDDEN_TAGS & set(cell.get("metadata", {}).get("tags", [])):
-            continue
         for out in cell.get("outputs", []):
-            if out.get("output_type") == "stream" and NOT_SHOWN in "".join(out.get("text", "")):
-                lost.append(f"cell {i}: a figure shown with a non-interactive backend")
+            if out.get("output_type") == "stream":
+                if NOT_SHOWN in "".join(out.get("text", "")):
+                    lost.append(f"cell {i}: a figure shown with a non-interactive backend")
                 continue
             data = out.get("data", {})
-            text = data.get("text/plain", "")
-            text = "".join(text) if isinstance(text, list) else text
-            if not any(m in data for m in IMAGE_MIMES):
-                if LOST_FIGURE.match(text.strip()):
-                    lost.append(f"cell {i}: {text.strip()}")
+            hashes = _image_hashes(data)
+            key = (out.get("metadata") or {}).get("scrapbook", {}).get("name")
+            where = f"cell {i}" + (f" (glue key {key!r})" if key else "")
+            if hashes:
+                figures.append((where, hashes))
                 continue
-            if "scrapbook" not in out.get("metadata", {}):
-                shown += 1
-    return shown, lost
+            text = data.get("text/plain", "") or data.get(GLUE_PREFIX + "text/plain", "")
+            text = "".join(text) if isinstance(text, list) else text
+            if LOST_FIGURE.match(text.strip()):
+                lost.append(f"{where}: {text.strip()}")
+    return figures, lost
 
 
 def check_figures(root: Path, runs: list[Run], html: Path) -> list[str]:
-    """Every figure of the executed notebooks is in the HTML: a figure printed as
-    ``<Figure size ...>`` (never captured: e.g. the kernel ran a non-inline backend) or a page
-    with fewer images than its notebook's image outputs is a problem."""
+    """Every figure of the executed notebooks is in some page of the book.
+
+    A figure is published when a page of ``html`` references the image file myst-nb names by
+    its hash. A figure printed as ``<Figure size ...>`` (never captured: e.g. the kernel ran a
+    non-interactive backend) is a problem too."""
+    published = set()
+    for page in html.rglob("*.html"):
+        published.update(PUBLISHED_IMAGE.findall(page.read_text(errors="replace")))
+    backend = os.environ.get("MPLBACKEND", "(unset)")
     problems = []
     for r in runs:
         nb = root / "build" / r.output
-        page = html / "build" / Path(r.output).with_suffix(".html")
         if not nb.is_file():
             continue
-        shown, lost = notebook_figures(nb)
-        for what in lost:
+        figures, lost = notebook_figures(nb)
+        for where in lost:
             problems.append(
-                f"build/{r.output}, {what}: a figure that was not captured as an image "
-                f"(does the kernel use the inline backend? MPLBACKEND = "
-                f"{os.environ.get('MPLBACKEND', '(unset)')!r} in this shell)"
+                f"build/{r.output}, {where}: a figure that was not captured as an image "
+                f"(does the kernel use the inline backend? MPLBACKEND = {backend!r} here)"
             )
-        if page.is_file():
-            imgs = len(re.findall(r"<img\b", page.read_text(errors="replace")))
-            if imgs < shown:
+        for where, hashes in figures:
+            if not hashes & published:
                 problems.append(
-                    f"{page.relative_to(html)}: {imgs} image(s) in the page but build/{r.output} "
-                    f"has {shown} image output(s)"
+                    f"build/{r.output}, {where}: a figure that no page of the book shows "
+                    "(glue it into a page, or stop producing it)"
                 )
     return problems
 
