@@ -4,7 +4,7 @@ runs:
   - template: notebooks/bench.ipynb
     output: notebooks/bench.ipynb
     parameters: {}
-    depends: [data/bench_table1.csv, data/bench_table2.csv, data/bench_printed.csv, data/floor_parameters.yml]
+    depends: [data/bench_table1.csv, data/bench_table2.csv, data/bench_printed.csv, data/floor_parameters.yml, data/uncertainty_ranges.yml]
   - template: notebooks/comfort_design.ipynb
     output: notebooks/comfort_design.ipynb
     parameters: {}
@@ -12,11 +12,11 @@ runs:
   - template: notebooks/resonance_maps.ipynb
     output: notebooks/resonance_maps.ipynb
     parameters: {}
-    depends: [data/floor_parameters.yml]
+    depends: [data/floor_parameters.yml, data/uncertainty_ranges.yml]
   - template: notebooks/sensitivity.ipynb
     output: notebooks/sensitivity.ipynb
     parameters: {}
-    depends: [data/floor_parameters.yml]
+    depends: [data/floor_parameters.yml, data/uncertainty_ranges.yml]
   - template: notebooks/floor_schematics.ipynb
     output: notebooks/floor_schematics.ipynb
     parameters: {}
@@ -35,12 +35,12 @@ runs:
     output: notebooks/layer_afr_v1.ipynb
     title: "Layer AFRs of variant 1, the five-layer floor (Fig. 8a)"
     parameters: {variant: 1}
-    depends: [data/floor_parameters.yml]
+    depends: [data/floor_parameters.yml, data/uncertainty_ranges.yml]
   - template: notebooks/layer_afr.ipynb
     output: notebooks/layer_afr_v2.ipynb
     title: "Layer AFRs of variant 2, the seven-layer floor (Fig. 8b)"
     parameters: {variant: 2}
-    depends: [data/floor_parameters.yml]
+    depends: [data/floor_parameters.yml, data/uncertainty_ranges.yml]
   - template: notebooks/afr_comparison.ipynb
     output: notebooks/afr_comparison.ipynb
     parameters: {}
@@ -60,4 +60,4 @@ runs:
   - template: notebooks/performance.ipynb
     output: notebooks/performance.ipynb
     parameters: {}
-    depends: [data/performance_full_size.json]
+    depends: [data/performance_full_size.json, data/floor_parameters.yml]
