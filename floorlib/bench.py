@@ -24,8 +24,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import optimize, signal
 
-from .units import UNIT_ERRORS, registry
 from .tables import Column, TableError, read_table
+from .units import UNIT_ERRORS, registry
 
 __all__ = [
     "FreeOscillation",

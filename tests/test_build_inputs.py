@@ -12,7 +12,7 @@ import sys
 import pytest
 from test_build_book import REPO, bb, write_notebook
 
-from floorlib.parameters import load_parameters
+from floorlib.paper.parameters import load_parameters
 
 _spec = importlib.util.spec_from_file_location("run_notebook", REPO / "tools" / "run_notebook.py")
 rn = importlib.util.module_from_spec(_spec)
