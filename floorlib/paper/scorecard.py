@@ -1,23 +1,30 @@
 """Reproduction scorecard: every quantitative claim of the paper against the book's computation.
 
-``data/paper_claims.yml`` lists the claims: an id, a short label, the quote, where it is printed,
-the paper's value (a number or an interval ``[lo, hi]``, ``null`` for an open end), its unit, a
-tolerance (``abs`` in the claim's unit or ``rel``, a fraction) with the reason for it, and
-``compute``: the name of a function of this module that computes the book's value for a
-parameter preset, or ``"cannot be checked"`` with a ``reason``. The status is computed from the
-tolerance, never typed:
+``data/paper_claims.yml`` lists the claims: an id, a group (``headline`` claims of the abstract,
+section 6 and the conclusions, or ``arithmetic`` checks of the bench tables and the model), a
+short label, the quote, where it is printed, the paper's value (a number, an interval
+``[lo, hi]`` with ``null`` for an open end, or ``{number: name}`` of the file's ``numbers``
+section, :mod:`floorlib.paper.claims`), its unit, a tolerance (``abs`` in the claim's unit or
+``rel``, a fraction) with the reason for it, and ``compute``: the name of a function of this
+module that computes the book's value for a parameter preset, or ``"cannot be checked"`` with a
+``reason``. The status is computed from the tolerance, never typed:
 
 * number vs number: *reproduced* when ``|book - paper| <= tol``;
 * interval vs interval: *reproduced* when both ends agree within ``tol``;
 * interval vs number: *reproduced* when the number lies in the interval widened by ``tol``;
-* *cannot be checked* when the claim has no computation (or the computation gives NaN).
+* *cannot be checked* when the claim has no computation (or the computation gives NaN), and
+  when the paper does not state its criterion (``criterion: unstated``): then the computation
+  is the book's own reading, and its outcome is reported separately (``reading (preset)``),
+  never as the paper's status.
 
 ``rel`` tolerances are relative to the paper's number (to each end of an interval).
 
 A computation returns a number, an interval, or a :class:`Computed` that adds how to show the
-value and the computed facts behind it (appended to the status reason). The computations call
-the same floorlib code as the chapters that discuss each claim, on the same grids, so the
-scorecard and the chapters say one thing per claim.
+value and the computed facts behind it (appended to the status reason). Where a chapter
+computes the value, the computation reads it from that chapter's executed notebook: the
+functions in :data:`READS` take the glued values of those notebooks (``chapters``, a mapping
+``{notebook name: {glue key: value}}`` that the scorecard notebook reads with
+``floorlib.book.glued.read_glue``) instead of recomputing them on copied grids.
 """
 
 from __future__ import annotations
@@ -25,20 +32,24 @@ from __future__ import annotations
 import csv
 import functools
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import yaml
 
-from .. import bench, design, metrics, transient
-from ..floor import Floor, paper_floor
+from .. import bench, design, metrics
+from ..floor import Floor, chain, paper_floor
 from ..model import chain_matrices
-from ..response import modes, resonance, transmissibility
+from ..response import resonance, transmissibility
+from . import claims as paper_claims
 
 __all__ = [
     "CANNOT",
     "COMPUTE",
+    "GROUPS",
+    "READS",
     "Claim",
     "Computed",
     "DEFAULT_PATH",
@@ -49,33 +60,106 @@ __all__ = [
     "format_value",
     "joint_miss",
     "load_claims",
+    "notebooks_read",
     "plywood_metric",
     "range_miss",
     "status_of",
     "tolerance_text",
 ]
 
-DEFAULT_PATH = Path(__file__).resolve().parents[2] / "data" / "paper_claims.yml"
-DATA = Path(__file__).resolve().parents[2] / "data"
+DEFAULT_PATH = paper_claims.CLAIMS_PATH
+DATA = DEFAULT_PATH.parent
 CANNOT = "cannot be checked"
 REPRODUCED, DIFFERS = "reproduced", "differs"
 #: a symbol per status, for tables (they render in any font the book uses)
 SYMBOL = {REPRODUCED: "✓", DIFFERS: "✗", CANNOT: "–"}
+#: the two groups of the scorecard, in the order the book shows them
+GROUPS = {"headline": "Headline claims", "arithmetic": "Arithmetic and model checks"}
 
+_N = paper_claims.number
 #: the paper's map ranges (section 5.1 and 5.3): absorber density [1/m^2], specific load [kg/m^2]
-ERA_RANGE = (4.0, 20.0)
-MP_RANGE = (100.0, 450.0)
-#: the design point of the paper's Fig. 6 (S = 1 m^2)
-FIG6 = {"Era": 4.0, "mp": 150.0}
+ERA_RANGE = _N("era_range")
+MP_RANGE = _N("load_range")
+#: the design point of the paper's section 5.3 example (S = 1 m^2)
+EXAMPLE = {"Era": _N("example_era"), "mp": _N("example_load")}
+FIG6 = EXAMPLE  # the old name (the list is the section 5.3 example, not a caption of Fig. 6)
 #: the paper's reduction ranges, base -> floor surface (section 6): "2.7-4 times", "6-9 times"
-REDUCTION_RANGES = {"displacement": (2.7, 4.0), "acceleration": (6.0, 9.0)}
+REDUCTION_RANGES = {
+    "displacement": _N("reduction_displacement"),
+    "acceleration": _N("reduction_acceleration"),
+}
+#: the same ranges widened by the print rule (half a unit of the last printed digit)
+REDUCTION_RANGES_PRINTED = {"displacement": (2.65, 4.5), "acceleration": (5.5, 9.5)}
 #: the paper's "amplification up to 10" (section 6)
-CLAIM_PEAK = 10.0
-#: the responses chapter's grids (notebooks/time_response.ipynb, notebooks/afr_comparison.ipynb)
-REDUCTION_SWEEP = (1.0, 100.0, 200)  # Hz, Hz, points (log-spaced)
-AFR_SWEEP = (1.0, 100.0, 1000)  # Hz, Hz, points (log-spaced)
-LOAD_POINTS = 71  # loads over MP_RANGE for the peak-over-load curve
-Y0 = 1e-3  # base amplitude [m] (the paper's Y0)
+CLAIM_PEAK = _N("peak_up_to")
+#: frequencies of the paper's sweeps [Hz]
+F_RANGE = _N("frequency_range")
+AFR_SWEEP = (*F_RANGE, 1000)  # Hz, Hz, points (log-spaced), the afr_comparison notebook's grid
+LOAD_POINTS = 71  # loads over MP_RANGE for the curves over load
+Y0 = _N("base_amplitude")  # base amplitude [m] (the paper's Y0)
+
+#: the executed notebook (under build/notebooks) that holds each chapter's values, per preset
+TIME_RESPONSE = {"as_printed": "time_response_v2", "bench_corrected": "time_response_v2_bench"}
+#: function name -> the executed notebooks it reads, as ``{preset: [names]}`` or ``[names]``
+READS: dict[str, object] = {}
+
+
+def _reads(*notebooks, per_preset=None):
+    """Register a computation that reads the glued values of chapter notebooks."""
+
+    def register(fn):
+        READS[fn.__name__] = per_preset if per_preset is not None else list(notebooks)
+        return fn
+
+    return register
+
+
+def notebooks_read(presets=("as_printed", "bench_corrected"), claims=None) -> list[str]:
+    """Names of the executed notebooks (``build/notebooks/<name>.ipynb``) the scorecard reads.
+
+    Examples
+    --------
+    >>> "resonance_maps" in notebooks_read()
+    True
+    """
+    claims = load_claims() if claims is None else claims
+    names = []
+    for c in claims:
+        spec = READS.get(c.compute)
+        if spec is None:
+            continue
+        for p in presets:
+            for name in spec.get(p, []) if isinstance(spec, dict) else spec:
+                if name not in names:
+                    names.append(name)
+    return names
+
+
+class _Chapters:
+    """The glued values of the chapter notebooks, with errors that name the missing value."""
+
+    def __init__(self, chapters: Mapping | None):
+        self._c = {} if chapters is None else chapters
+
+    def has(self, notebook: str, key: str) -> bool:
+        return notebook in self._c and key in self._c[notebook]
+
+    def get(self, notebook: str, key: str):
+        if notebook not in self._c:
+            raise ValueError(
+                f"chapters[{notebook!r}] = missing: expected the glued values of the executed "
+                f"notebook build/notebooks/{notebook}.ipynb (read with floorlib.book.glued."
+                "read_glue, listed in the scorecard run's manifest depends)"
+            )
+        values = self._c[notebook]
+        if key not in values:
+            raise ValueError(
+                f"chapters[{notebook!r}][{key!r}] = missing: expected {notebook}.ipynb to glue it"
+            )
+        v = values[key]
+        if isinstance(v, bool) or not isinstance(v, int | float | str):
+            raise ValueError(f"chapters[{notebook!r}][{key!r}] = {v!r}: expected a number or text")
+        return float(v) if isinstance(v, int | float) else v
 
 
 @dataclass(frozen=True)
@@ -94,6 +178,15 @@ class Claim:
     reason: str = ""
     why: str = ""
     paper_text: str = ""
+    group: str = "headline"
+    unstated: str = ""
+    inference: str = ""
+
+    @property
+    def criterion_unstated(self) -> bool:
+        """True when the paper states no criterion: status "cannot be checked", with the
+        book's own reading shown separately."""
+        return bool(self.unstated)
 
 
 @dataclass(frozen=True)
@@ -237,19 +330,33 @@ def _tolerance(cid: str, tol) -> dict:
     return {kind: float(x)}
 
 
+def _resolve_paper(cid: str, value, numbers: dict):
+    """``{number: name}`` -> that number of the file's numbers section; else the value itself."""
+    if isinstance(value, dict):
+        if set(value) != {"number"} or value["number"] not in numbers:
+            raise ValueError(
+                f"claim {cid}: paper = {value!r}: expected {{number: name}} with a name of the "
+                f"numbers section ({', '.join(sorted(numbers))})"
+            )
+        v = numbers[value["number"]].value
+        return list(v) if isinstance(v, tuple) else v
+    return value
+
+
 def load_claims(path: str | Path | None = None) -> list[Claim]:
     """Read and validate the claims file (default ``data/paper_claims.yml``).
 
     Returns
     -------
     list of Claim
-        In file order. A missing field, a duplicate id, a bad value or tolerance, or a
+        In file order. A missing field, a duplicate id, a bad value, group or tolerance, or a
         ``compute`` that names no function of :data:`COMPUTE` is a ``ValueError``.
     """
     path = Path(path) if path is not None else DEFAULT_PATH
     raw = yaml.safe_load(path.read_text())
     if not isinstance(raw, dict) or not isinstance(raw.get("claims"), list):
         raise ValueError(f"{path}: expected a top-level list 'claims'")
+    numbers = paper_claims.numbers(path) if "numbers" in raw else {}
     claims, seen = [], set()
     for i, entry in enumerate(raw["claims"]):
         if not isinstance(entry, dict):
@@ -261,11 +368,22 @@ def load_claims(path: str | Path | None = None) -> list[Claim]:
         if cid in seen:
             raise ValueError(f"claim {cid}: duplicate id")
         seen.add(cid)
+        group = str(entry.get("group", "headline"))
+        if group not in GROUPS:
+            raise ValueError(f"claim {cid}: group = {group!r}: expected one of {sorted(GROUPS)}")
+        unstated = ""
+        if "criterion" in entry:
+            if entry["criterion"] != "unstated" or not entry.get("unstated"):
+                raise ValueError(
+                    f"claim {cid}: criterion = {entry['criterion']!r}: expected 'unstated' with "
+                    "a field 'unstated' that says what the paper leaves unstated"
+                )
+            unstated = str(entry["unstated"])
         compute = str(entry["compute"])
+        paper = _resolve_paper(cid, entry.get("paper"), numbers)
         if compute == CANNOT:
             if not entry.get("reason"):
                 raise ValueError(f"claim {cid}: 'cannot be checked' needs a reason")
-            paper = entry.get("paper")
             paper = None if paper is None else _paper_value(cid, paper)
             tol = {"abs": 0.0}
         else:
@@ -277,7 +395,7 @@ def load_claims(path: str | Path | None = None) -> list[Claim]:
             for name in ("paper", "tolerance", "why"):
                 if name not in entry:
                     raise ValueError(f"claim {cid}: missing field {name!r}")
-            paper = _paper_value(cid, entry["paper"])
+            paper = _paper_value(cid, paper)
             tol = _tolerance(cid, entry["tolerance"])
         claims.append(
             Claim(
@@ -293,9 +411,22 @@ def load_claims(path: str | Path | None = None) -> list[Claim]:
                 reason=str(entry.get("reason", "")),
                 why=str(entry.get("why", "")),
                 paper_text=str(entry.get("paper_text", "")),
+                group=group,
+                unstated=unstated,
+                inference=str(entry.get("inference", "")),
             )
         )
     return claims
+
+
+def assumptions(path: str | Path | None = None) -> dict:
+    """The book's assumptions of the claims file: ``{name: (value, unit, why)}``."""
+    path = Path(path) if path is not None else DEFAULT_PATH
+    raw = yaml.safe_load(path.read_text()).get("assumptions", {}) or {}
+    return {
+        k: (paper_claims.parse_value(f"assumptions.{k}", v["value"]), v["unit"], v["why"])
+        for k, v in raw.items()
+    }
 
 
 # ----------------------------------------------------------------------------- status
@@ -360,21 +491,44 @@ def compare(paper, book, tolerance: dict) -> tuple[str, str]:
     return DIFFERS, f"{_number(book)} lies outside {format_value(paper)} widened to {widened}"
 
 
-def evaluate(claims=None, presets=("as_printed", "bench_corrected")) -> list[dict]:
+def _run(c: Claim, preset: str, chapters: _Chapters) -> Computed:
+    fn = COMPUTE[c.compute]
+    result = fn(preset, chapters) if c.compute in READS else fn(preset)
+    return result if isinstance(result, Computed) else Computed(result)
+
+
+def evaluate(
+    claims=None, presets=("as_printed", "bench_corrected"), chapters: Mapping | None = None
+) -> list[dict]:
     """The scorecard: one row per claim, the book's value and status under every preset.
+
+    Parameters
+    ----------
+    claims : list of Claim, optional
+        Default: :func:`load_claims`.
+    presets : sequence of str
+        Parameter presets of the parameter file, one column each.
+    chapters : mapping, optional
+        ``{notebook name: {glue key: value}}``: the glued values of the executed chapter
+        notebooks that the computations in :data:`READS` read (see :func:`notebooks_read`).
+        A claim whose computation needs a missing notebook or key is a ``ValueError``.
 
     Returns
     -------
     list of dict
-        Keys ``id, claim, quote, where, unit, paper, tolerance, why, how`` and, per preset
-        ``p``, ``book (p)`` (as text), ``value (p)`` (the number or interval compared),
-        ``status (p)``, ``reason (p)``; ``note`` says when only one preset reproduces a claim.
+        Keys ``id, group, claim, quote, where, unit, paper, tolerance, why, how, inference``
+        and, per preset ``p``, ``book (p)`` (as text), ``value (p)`` (the number or interval
+        compared), ``status (p)``, ``reason (p)``, and for a claim whose criterion the paper
+        leaves unstated ``reading (p)`` (the outcome of the book's own reading, else "");
+        ``note`` says when only one preset reproduces a claim.
     """
     claims = load_claims() if claims is None else claims
+    ch = _Chapters(chapters)
     rows = []
     for c in claims:
         row = {
             "id": c.id,
+            "group": c.group,
             "claim": c.claim,
             "quote": c.quote,
             "where": c.where,
@@ -385,23 +539,31 @@ def evaluate(claims=None, presets=("as_printed", "bench_corrected")) -> list[dic
             else tolerance_text(c.tolerance, c.unit, c.paper),
             "why": c.why,
             "how": c.how,
+            "inference": c.inference,
         }
         statuses = {}
         for preset in presets:
+            reading = ""
             if c.compute == CANNOT:
                 value, text, (status, reason) = None, "", (CANNOT, c.reason)
             else:
-                result = COMPUTE[c.compute](preset)
-                if not isinstance(result, Computed):
-                    result = Computed(result)
+                result = _run(c, preset, ch)
                 value = result.value
                 status, reason = compare(c.paper, value, c.tolerance)
                 if result.detail:
                     reason = f"{reason}; {result.detail}"
                 text = result.text or format_value(value, c.unit)
+                if c.criterion_unstated:
+                    reading = status
+                    reason = (
+                        f"the paper's criterion is unstated ({c.unstated}); the book's reading "
+                        f"gives {reading}: {reason}"
+                    )
+                    status = CANNOT
             row[f"book ({preset})"] = text
             row[f"value ({preset})"] = value
             row[f"status ({preset})"] = status
+            row[f"reading ({preset})"] = reading
             row[f"reason ({preset})"] = reason
             statuses[preset] = status
         note = ""
@@ -410,13 +572,15 @@ def evaluate(claims=None, presets=("as_printed", "bench_corrected")) -> list[dic
         elif (
             statuses.get("as_printed") == REPRODUCED and statuses.get("bench_corrected") == DIFFERS
         ):
-            note = "reproduced only with the printed (Fig. 6) absorber stiffness"
+            note = "reproduced only with the printed (section 5.3 example) absorber stiffness"
         row["note"] = note
         rows.append(row)
     return rows
 
 
-def status_of(cid: str, preset: str = "as_printed", claims=None) -> str:
+def status_of(
+    cid: str, preset: str = "as_printed", claims=None, chapters: Mapping | None = None
+) -> str:
     """The status of one claim (by id) under one preset.
 
     Examples
@@ -428,7 +592,7 @@ def status_of(cid: str, preset: str = "as_printed", claims=None) -> str:
     match = [c for c in claims if c.id == cid]
     if not match:
         raise ValueError(f"claim id {cid!r} is not in the claims file")
-    return evaluate(match, presets=(preset,))[0][f"status ({preset})"]
+    return evaluate(match, presets=(preset,), chapters=chapters)[0][f"status ({preset})"]
 
 
 # ----------------------------------------------------------------------------- metrics
@@ -825,123 +989,189 @@ def eq13_agreement(preset):
     )
 
 
-@functools.lru_cache(maxsize=8)
-def _map(variant: int, preset: str, n: int = 41):
-    era = np.linspace(*ERA_RANGE, n)
-    mp = np.linspace(*MP_RANGE, n)
-    return resonance(paper_floor(variant=variant, preset=preset, Era=era[:, None], mp=mp[None, :]))
+def _maps(chapters: _Chapters, preset: str, key: str) -> float:
+    """A value of the resonance-maps chapter (variant 2 over the paper's Era x mp grid)."""
+    variant = chapters.get("resonance_maps", "variant")
+    if variant != 2:
+        raise ValueError(
+            f"resonance_maps variant = {variant!r}: expected 2, the variant the scorecard scores"
+        )
+    return chapters.get("resonance_maps", f"{preset}_{key}")
 
 
-def fr_range_map(preset):
-    """First resonance [Hz] over Era 4-20 x mp 100-450, variant 2: (min, max)."""
-    fr, _ = _map(2, preset)
-    return (float(np.nanmin(fr)), float(np.nanmax(fr)))
+@_reads("resonance_maps")
+def fr_range_map(preset, chapters):
+    """First resonance [Hz] over Era 4-20 x mp 100-450, variant 2: (min, max), from the
+    resonance-maps chapter."""
+    return (_maps(chapters, preset, "fr_min"), _maps(chapters, preset, "fr_max"))
 
 
-def fr_range_empty(preset):
-    """First resonance [Hz] of the empty car (mp = 100) over Era 4-20, variant 2."""
-    fr, _ = _map(2, preset)
-    return (float(np.nanmin(fr[:, 0])), float(np.nanmax(fr[:, 0])))
+@_reads("resonance_maps")
+def fr_range_empty(preset, chapters):
+    """First resonance [Hz] of the empty car (mp = 100) at Era 4 and 20, variant 2."""
+    return (_maps(chapters, preset, "fr_empty_lo"), _maps(chapters, preset, "fr_empty_hi"))
 
 
-def fr_range_full(preset):
-    """First resonance [Hz] of the full car (mp = 450) over Era 4-20, variant 2."""
-    fr, _ = _map(2, preset)
-    return (float(np.nanmin(fr[:, -1])), float(np.nanmax(fr[:, -1])))
+@_reads("resonance_maps")
+def fr_range_full(preset, chapters):
+    """First resonance [Hz] of the full car (mp = 450) at Era 4 and 20, variant 2."""
+    return (_maps(chapters, preset, "fr_full_lo"), _maps(chapters, preset, "fr_full_hi"))
 
 
-def era_ratio(preset):
-    """Largest fr(Era = 20) / fr(Era = 4) over the load range, variant 2 (the damped peak)."""
-    fr, _ = _map(2, preset)
-    mp = np.linspace(*MP_RANGE, fr.shape[1])
-    fn = modes(
-        paper_floor(variant=2, preset=preset, Era=np.array(ERA_RANGE)[:, None], mp=mp[None, :])
-    ).natural_frequencies[..., 0]
-    fn_ratio = fn[1] / fn[0]
+@_reads("resonance_maps")
+def load_effect(preset, chapters):
+    """Fall of the first resonance from the empty to the full car, fr(100)/fr(450), at Era = 4
+    and Era = 20 (variant 2): (smaller, larger) of the two factors."""
+    sparse = _maps(chapters, preset, "fr_empty_lo") / _maps(chapters, preset, "fr_full_lo")
+    dense = _maps(chapters, preset, "fr_empty_hi") / _maps(chapters, preset, "fr_full_hi")
     return Computed(
-        float(np.max(fr[-1, :] / fr[0, :])),
-        detail=f"the peak of |Y_p/Y_0| rises {np.min(fr[-1, :] / fr[0, :]):.3f}-"
-        f"{np.max(fr[-1, :] / fr[0, :]):.3f} times; the chain's undamped first natural frequency "
-        f"{fn_ratio.min():.3f}-{fn_ratio.max():.3f} times; the paper's number matches the one-mass "
-        f"undamped estimate sqrt(5) = {np.sqrt(5):.3f} (the resonance chapter)",
+        (min(sparse, dense), max(sparse, dense)),
+        text=f"× {sparse:.3f} (Era 4), × {dense:.3f} (Era 20)",
+        detail=f"the resonance falls from the empty to the full car by {sparse:.3f} at Era = 4 "
+        f"and {dense:.3f} at Era = 20; the paper's ranges fall by 15/8 = 1.875 and 22/12 = 1.833",
     )
 
 
-def peak_max(preset):
-    """Largest peak amplification |Y_p/Y_0| over the Era x mp map, either variant."""
-    value = float(max(np.nanmax(_map(v, preset)[1]) for v in (1, 2)))
-    loads = np.linspace(*MP_RANGE, LOAD_POINTS)
-    _, peak = resonance(paper_floor(variant=2, preset=preset, Era=ERA_RANGE[0], mp=loads))
-    above = loads[peak > CLAIM_PEAK]
-    where = (
-        f"passes {CLAIM_PEAK:g} above {above.min():.0f} kg/m²"
-        if above.size
+@_reads("resonance_maps")
+def era_ratio(preset, chapters):
+    """Largest fr(Era = 20) / fr(Era = 4) over the load range, variant 2 (the damped peak)."""
+    lo, hi = _maps(chapters, preset, "ratio_min"), _maps(chapters, preset, "ratio_max")
+    fn_lo, fn_hi = _maps(chapters, preset, "fn_ratio_min"), _maps(chapters, preset, "fn_ratio_max")
+    return Computed(
+        hi,
+        detail=f"the peak of |Y_p/Y_0| rises {lo:.3f}-{hi:.3f} times; the chain's undamped first "
+        f"natural frequency {fn_lo:.3f}-{fn_hi:.3f} times; the one-mass undamped estimate is "
+        f"sqrt(5) = {math.sqrt(5):.3f} (the resonance chapter)",
+    )
+
+
+@_reads("resonance_maps", "afr_comparison")
+def peak_max(preset, chapters):
+    """Largest peak amplification |Y_p/Y_0| over the Era x mp map (variant 2, resonance-maps
+    chapter) and over the load range at Era = 4 for either variant (AFR comparison)."""
+    candidates = {
+        "the variant 2 map": _maps(chapters, preset, "peak_max"),
+        "variant 1 at Era = 4": chapters.get("afr_comparison", f"max_peak_{preset}_v1"),
+        "variant 2 at Era = 4": chapters.get("afr_comparison", f"max_peak_{preset}_v2"),
+    }
+    where = max(candidates, key=candidates.get)
+    over = chapters.get("afr_comparison", f"mp_over_claim_{preset}_v2")
+    passes = (
+        f"passes {CLAIM_PEAK:g} above {over:.0f} kg/m²"
+        if np.isfinite(over)
         else f"stays below {CLAIM_PEAK:g} over {MP_RANGE[0]:.0f}-{MP_RANGE[1]:.0f} kg/m²"
     )
     return Computed(
-        value,
-        detail=f"the largest peak is at the sparsest absorbers and the heaviest load; at Era = "
-        f"{ERA_RANGE[0]:g} the peak of variant 2 {where}",
+        candidates[where],
+        detail=f"the largest peak, {candidates[where]:.3g}, is that of {where} (the sparsest "
+        f"absorbers, the heaviest load); at Era = {ERA_RANGE[0]:g} the peak of variant 2 {passes}",
     )
 
 
-def plywood_difference(preset):
-    """Largest difference of |Y_52| and |Y_51| over 1-100 Hz at the Fig. 6 point, in per cent of
-    the peak of |Y_51| (the responses chapter's grid)."""
-    r = plywood_metric(paper_floor(variant=2, preset=preset, **FIG6), np.geomspace(*AFR_SWEEP))
-    below = r["rel_by_f"][r["f"] <= 25.0].max()
+@_reads(per_preset={"as_printed": ["afr_comparison"], "bench_corrected": []})
+def plywood_difference(preset, chapters):
+    """Largest relative difference of |Y_52| and |Y_51| over 1-100 Hz at the section 5.3
+    example point [%], from the AFR-comparison chapter (printed parameters) or computed on its
+    grid (other presets: that chapter runs with the printed parameters only)."""
+    if preset == "as_printed":
+        rel = chapters.get("afr_comparison", "max_rel_51_52")
+        f_rel = chapters.get("afr_comparison", "f_max_rel_51_52")
+        below = chapters.get("afr_comparison", "max_rel_51_52_below_25")
+        of_peak = chapters.get("afr_comparison", "max_abs_51_52_of_peak")
+        source = "the AFR comparison chapter"
+    else:
+        floor = paper_floor(variant=2, preset=preset, **EXAMPLE)
+        r = plywood_metric(floor, np.geomspace(*AFR_SWEEP))
+        rel, f_rel, of_peak = r["rel"], r["f_rel"], r["of_peak"]
+        below = float(r["rel_by_f"][r["f"] <= 25.0].max())
+        source = "computed on that chapter's grid"
     return Computed(
-        100 * r["of_peak"],
-        text=f"{100 * r['of_peak']:.2g} % of the peak",
-        detail=f"largest ||Y52| - |Y51|| = {r['abs']:.4f} against a peak of {r['peak']:.3g}; "
-        f"relative to each other at most {100 * below:.1f} % below 25 Hz and "
-        f"{100 * r['rel']:.0f} % at {r['f_rel']:.0f} Hz, where |Y51/Y0| = "
-        f"{r['gain_at_f_rel']:.3f} and |Y52/Y0| = {r['gain_j_at_f_rel']:.3f}",
+        100 * rel,
+        text=f"up to {100 * rel:.3g} % of each other ({100 * of_peak:.2g} % of the peak)",
+        detail=f"({source}) relative to each other at most {100 * below:.1f} % below 25 Hz and "
+        f"{100 * rel:.0f} % at {f_rel:.0f} Hz, where both AFRs are small; relative to the peak "
+        f"of |Y_51/Y_0| the largest difference is {100 * of_peak:.2g} % (the earlier reading)",
     )
 
 
 def variant2_advantage(preset):
-    """Largest reduction of the peak by the seven-layer floor [%], 1 - peak_2/peak_1, over loads."""
+    """Largest reduction of the floor-surface transmissibility by the seven-layer floor [%],
+    1 - |Y_p2|/|Y_p1|, over 1-100 Hz and the load range at Era = 4; the detail gives the change
+    of the resonance peak alone."""
     mp = np.linspace(*MP_RANGE, 36)
+    f = np.geomspace(*AFR_SWEEP)
+    h1 = np.abs(
+        transmissibility(paper_floor(variant=1, preset=preset, Era=ERA_RANGE[0], mp=mp), f)[..., -1]
+    )
+    h2 = np.abs(
+        transmissibility(paper_floor(variant=2, preset=preset, Era=ERA_RANGE[0], mp=mp), f)[..., -1]
+    )
+    lower = 100 * (1 - h2 / h1)
+    i, j = np.unravel_index(int(np.argmax(lower)), lower.shape)
     _, p1 = resonance(paper_floor(variant=1, preset=preset, Era=ERA_RANGE[0], mp=mp))
     _, p2 = resonance(paper_floor(variant=2, preset=preset, Era=ERA_RANGE[0], mp=mp))
     change = 100 * (p2 / p1 - 1)
     return Computed(
-        float(np.max(-change)),
-        text=f"peak {change.min():+.1f} to {change.max():+.1f} %",
-        detail=f"the seven-layer floor's resonance peak differs from the five-layer one's by "
-        f"{change.min():+.1f} % to {change.max():+.1f} % over the load range",
+        float(lower.max()),
+        text=f"up to {lower.max():.3g} % lower (peak {change.min():+.1f} to {change.max():+.1f} %)",
+        detail=f"the seven-layer floor's surface moves up to {lower.max():.1f} % less than the "
+        f"five-layer one's (at {f[j]:.0f} Hz, mp = {mp[i]:.0f} kg/m²) and up to "
+        f"{-lower.min():.1f} % more elsewhere; its resonance peak differs by {change.min():+.1f} % "
+        f"to {change.max():+.1f} % over the load range (the earlier, peak-only reading)",
     )
 
 
-def min_displacement_reduction(preset):
-    """Smallest |Y_0 / Y_p| over 1-100 Hz at the Fig. 6 point (< 1: amplification), variant 2."""
-    floor = paper_floor(variant=2, preset=preset, **FIG6)
-    f = np.linspace(1.0, 100.0, 1981)
-    red = metrics.steady_reduction(floor, f)
+def hypothesis_multilayer(preset):
+    """Largest improvement [%] of the floor surface's isolation by the layers above the
+    absorbers: 1 - |Y_p/Y_0|(variant 2) / |Y/Y_0|(the same total mass on the absorbers alone),
+    over the isolation band up to 100 Hz at the section 5.3 example point."""
+    floor = paper_floor(variant=2, preset=preset, **EXAMPLE)
+    one = chain([floor.masses.sum()], floor.stiffness[:1], floor.damping[:1])
     f_iso = metrics.isolation_frequency(floor)
+    f = np.geomspace(f_iso, F_RANGE[1], 1000)
+    multi = np.abs(transmissibility(floor, f)[:, -1])
+    single = np.abs(transmissibility(one, f)[:, 0])
+    better = 100 * (1 - multi / single)
     return Computed(
-        float(red.min()),
-        text=f"{red.min():.2f} (amplifies below {f_iso:.1f} Hz)",
-        detail=f"the floor surface moves more than the base below {f_iso:.2f} Hz (the isolation "
-        f"frequency), up to {1 / red.min():.2f} times at resonance",
+        float(better.max()),
+        text=f"{better.max():.2g} % lower at most",
+        detail=f"above the isolation frequency {f_iso:.1f} Hz up to {F_RANGE[1]:g} Hz the "
+        f"seven-layer floor's surface moves between {better.min():.2g} % and {better.max():.2g} % "
+        "less than the same total mass on its absorber layer alone: the layers above the "
+        "absorbers are so much stiffer that they move as one rigid mass below their own "
+        "resonances (hundreds of Hz), so the isolation in the paper's band is the absorber "
+        "layer's",
     )
 
 
-@functools.lru_cache(maxsize=4)
-def _reduction_sweep(preset):
-    """The responses chapter's sweep at the Fig. 6 point, variant 2: frequencies, steady
-    reduction, and the peak reductions of displacement and acceleration over records from rest."""
-    floor = paper_floor(variant=2, preset=preset, **FIG6)
-    f = np.geomspace(REDUCTION_SWEEP[0], REDUCTION_SWEEP[1], REDUCTION_SWEEP[2])
-    steady = metrics.steady_reduction(floor, f)
-    reds = [
-        metrics.reduction(transient.exact_response(floor, x, Y0=Y0, t_end=max(2.0, 8.0 / x)))
-        for x in f
-    ]
-    disp = np.array([r.displacement_peak[-1] for r in reds])
-    acc = np.array([r.acceleration_peak[-1] for r in reds])
-    return f, steady, disp, acc
+@_reads("resonance_maps")
+def absorbers_decisive(preset, chapters):
+    """Smallest share [%] of the first mode's strain energy in the absorber layer over the
+    corners of the paper's map and the section 5.3 example point (resonance-maps chapter)."""
+    low = chapters.get("resonance_maps", "min_absorber_share")
+    example = chapters.get("resonance_maps", "absorber_share_fig6")
+    return Computed(
+        low,
+        text=f"≥ {low:.1f} % of the strain energy",
+        detail=f"the absorbers store {example:.1f} % of the first mode's strain energy at the "
+        f"section 5.3 example point and at least {low:.1f} % at every corner of the map, both "
+        "presets: the first resonance is the floor bouncing on its absorbers",
+    )
+
+
+@_reads(per_preset={p: [name] for p, name in TIME_RESPONSE.items()})
+def min_displacement_reduction(preset, chapters):
+    """Smallest |Y_0 / Y_p| over the responses chapter's sweep (< 1: amplification), variant 2,
+    section 5.3 example point: 1 / max_amplification of that chapter."""
+    nb = TIME_RESPONSE[preset]
+    worst = chapters.get(nb, "max_amplification")
+    f_iso = chapters.get(nb, "f_iso")
+    return Computed(
+        1.0 / worst,
+        text=f"{1 / worst:.2f} (amplifies below {f_iso:.1f} Hz)",
+        detail=f"the floor surface moves more than the base below {f_iso:.2f} Hz (the isolation "
+        f"frequency), up to {worst:.2f} times at resonance (the responses chapter, {nb})",
+    )
 
 
 def _inside(x, band):
@@ -949,47 +1179,67 @@ def _inside(x, band):
 
 
 def reductions_steady(preset):
-    """The paper's two reduction ranges read as steady-state amplitude ratios at one frequency:
-    the smallest :func:`joint_miss` over 1-100 Hz, in per cent (0: both hold at some frequency)."""
-    floor = paper_floor(variant=2, preset=preset, **FIG6)
-    f = np.linspace(1.0, 100.0, 9901)  # dense: the nearest miss is a minimum of a smooth curve
+    """The paper's two reduction ranges, widened by the print rule, read as steady-state
+    amplitude ratios at one frequency: the smallest :func:`joint_miss` over 1-100 Hz [%]."""
+    floor = paper_floor(variant=2, preset=preset, **EXAMPLE)
+    f = np.linspace(*F_RANGE, 9901)  # dense: the nearest miss is a minimum of a smooth curve
     d = 1.0 / np.abs(transmissibility(floor, f, output="surface"))
     a_base = (2 * np.pi * f) ** 2  # |a_0| per unit Y_0
     a = a_base / np.abs(transmissibility(floor, f, "acceleration", output="surface"))
-    miss = joint_miss(d, a)
+    wide = REDUCTION_RANGES_PRINTED
+    miss = joint_miss(d, a, wide)
     k = int(np.argmin(miss))
-    fs, steady, _, _ = _reduction_sweep(preset)
-    rd, ra = REDUCTION_RANGES["displacement"], REDUCTION_RANGES["acceleration"]
-    both = metrics.bands(fs, _inside(steady, rd) & _inside(steady, ra))
+    rd, ra = wide["displacement"], wide["acceleration"]
+    both = metrics.bands(f, _inside(d, rd) & _inside(a, ra))
     return Computed(
         100 * float(miss[k]),
         text=f"both nowhere; nearest {100 * miss[k]:.0f} % outside",
         detail=f"the steady reductions of displacement and acceleration are one number (they "
-        f"differ by at most {np.max(np.abs(a / d - 1)):.0e}); it is in 2.7-4 at "
-        f"{_bands_text(metrics.bands(fs, _inside(steady, rd)))}, in 6-9 at "
-        f"{_bands_text(metrics.bands(fs, _inside(steady, ra)))}, in both at once: "
-        f"{_bands_text(both)}; "
-        f"the nearest, {d[k]:.3g} at {f[k]:.1f} Hz, is {100 * miss[k]:.0f} % outside both ranges",
+        f"differ by at most {np.max(np.abs(a / d - 1)):.0e}); it is in {rd[0]:g}-{rd[1]:g} at "
+        f"{_bands_text(metrics.bands(f, _inside(d, rd)))}, in {ra[0]:g}-{ra[1]:g} at "
+        f"{_bands_text(metrics.bands(f, _inside(a, ra)))}, in both at once: {_bands_text(both)}; "
+        f"the nearest, {d[k]:.3g} at {f[k]:.1f} Hz, is {100 * miss[k]:.0f} % outside both",
     )
 
 
-def reductions_peak(preset):
-    """The paper's two reduction ranges read as peaks over the record from rest (start-up
-    transient included): the smallest :func:`joint_miss` over the responses chapter's sweep [%]."""
-    f, _, disp, acc = _reduction_sweep(preset)
-    miss = joint_miss(disp, acc)
-    both = metrics.bands(f, miss == 0)
-    rd, ra = REDUCTION_RANGES["displacement"], REDUCTION_RANGES["acceleration"]
+@_reads(per_preset={p: [name] for p, name in TIME_RESPONSE.items()})
+def reductions_peak(preset, chapters):
+    """The paper's two reduction ranges read as peaks over records from rest: the number of
+    frequency bands of the responses chapter's sweep where both hold."""
+    nb = TIME_RESPONSE[preset]
+    n = chapters.get(nb, "peak_both_n")
+    both = chapters.get(nb, "peak_both_text")
     return Computed(
-        100 * float(miss.min()),
-        text=f"both at {_bands_text(both)}"
-        if both
-        else f"both nowhere; nearest {100 * miss.min():.0f} % outside",
-        detail=f"peaks of |y(t)| over records from rest of max(2 s, 8 periods) "
-        f"({f.size} frequencies, {f[0]:g}-{f[-1]:g} Hz): displacement in 2.7-4 at "
-        f"{_bands_text(metrics.bands(f, _inside(disp, rd)))}, acceleration in 6-9 at "
-        f"{_bands_text(metrics.bands(f, _inside(acc, ra)))}; the start-up transient rings at the "
-        "floor's own frequency and raises the displacement peak more than the acceleration peak",
+        n,
+        text=f"both at {both}" if n else "both nowhere",
+        detail=f"(the responses chapter, {nb}) displacement in 2.7-4 at "
+        f"{chapters.get(nb, 'peak_disp_text')}, acceleration in 6-9 at "
+        f"{chapters.get(nb, 'peak_acc_text')}; a peak from rest depends on how the base motion "
+        "starts (the responses chapter)",
+    )
+
+
+def load_range_passenger_mass(preset):
+    """Passenger mass mpas [kg] that eq. 7 needs for the paper's 100-450 kg/m^2 with 136
+    passengers at 150 % filling, for the smallest assumed car floor area (the most favourable)."""
+    lo, hi = MP_RANGE
+    n_pass, fill = _N("passenger_capacity"), _N("fill_max")
+    (a_lo, a_hi), _, _ = assumptions()["car_floor_area"]
+    (m_lo, m_hi), _, _ = assumptions()["passenger_mass"]
+
+    def mpas(area):
+        return (hi - lo) * area / (n_pass * fill)
+
+    area_needed = (m_lo * n_pass * fill / (hi - lo), m_hi * n_pass * fill / (hi - lo))
+    return Computed(
+        mpas(a_lo),
+        text=f"{mpas(a_lo):.0f}–{mpas(a_hi):.0f} kg per passenger",
+        detail=f"eq. 7: (450 - 100) kg/m² x Sv = {n_pass:g} x {fill:g} x mpas, so a floor area of "
+        f"{a_lo:g}-{a_hi:g} m² (assumed) needs mpas = {mpas(a_lo):.0f}-{mpas(a_hi):.0f} kg per "
+        f"passenger with luggage, and the empty car's 100 kg/m² is {lo * a_lo / 1e3:.1f}-"
+        f"{lo * a_hi / 1e3:.1f} t of seats ({lo * a_lo / n_pass:.0f}-{lo * a_hi / n_pass:.0f} kg "
+        f"per place); a passenger mass of {m_lo:g}-{m_hi:g} kg needs a floor area of "
+        f"{area_needed[0]:.0f}-{area_needed[1]:.0f} m²",
     )
 
 
@@ -1030,13 +1280,17 @@ COMPUTE = {
         fr_range_map,
         fr_range_empty,
         fr_range_full,
+        load_effect,
         era_ratio,
         peak_max,
         plywood_difference,
         variant2_advantage,
+        hypothesis_multilayer,
+        absorbers_decisive,
         min_displacement_reduction,
         reductions_steady,
         reductions_peak,
+        load_range_passenger_mass,
         admissible_era,
     )
 }
