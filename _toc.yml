@@ -50,6 +50,7 @@ parts:
         sections:
           - file: build/notebooks/sensitivity
           - file: build/notebooks/performance
+          - file: build/notebooks/inverse_fit
   - caption: Reproduction scorecard
     numbered: true
     chapters:

@@ -5,13 +5,49 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import papermill as pm
 import pytest
+import yaml
+from dense_chain import first_peak, gains, matrices
+from notebook_runner import execute
 
 import floorlib as fl
 from floorlib import bench
+from floorlib.book.glued import read_glue
+from floorlib.paper import claims as paper_claims
 from floorlib.paper import scorecard as sc
 
 ROOT = Path(__file__).resolve().parents[1]
+
+# The chapter notebooks the scorecard reads, executed once for these tests on smaller grids
+# than the book's (every value tested here is checked against hand physics, not the grid).
+CHAPTER_RUNS = {
+    "resonance_maps": ("resonance_maps", {"n_grid": 21}),
+    "afr_comparison": ("afr_comparison", {"load_points": 15}),
+    "time_response_v2": ("time_response", {"frequencies": [20.0], "sweep": [1.0, 100.0, 40]}),
+    "time_response_v2_bench": (
+        "time_response",
+        {"frequencies": [20.0], "sweep": [1.0, 100.0, 40], "preset": "bench_corrected"},
+    ),
+}
+
+
+@pytest.fixture(scope="session")
+def chapters_dir(tmp_path_factory):
+    out = tmp_path_factory.mktemp("chapters")
+    for name, (template, params) in CHAPTER_RUNS.items():
+        execute(
+            ROOT / "notebooks" / f"{template}.ipynb",
+            out / f"{name}.ipynb",
+            tables_dir=str(out / "tables"),
+            **params,
+        )
+    return out
+
+
+@pytest.fixture(scope="session")
+def chapters(chapters_dir):
+    return {n: read_glue(chapters_dir / f"{n}.ipynb") for n in sc.notebooks_read()}
 
 
 # ----------------------------------------------------------------------------- status rules
@@ -32,10 +68,10 @@ ROOT = Path(__file__).resolve().parents[1]
         ((5.0, 6.0), 5.5, {"abs": 0.0}, "reproduced"),
         (4.0, float("nan"), {"abs": 1.0}, "cannot be checked"),
         (4.0, None, {"abs": 1.0}, "cannot be checked"),
-        # "up to 10" as a round figure: 7.5-12.5 rounds to 10 among 5, 10, 15
-        (10.0, 12.14, {"rel": 0.25}, "reproduced"),
-        (10.0, 6.2, {"rel": 0.25}, "differs"),
-        (10.0, 12.6, {"rel": 0.25}, "differs"),
+        # "up to 10" by the print rule: half a unit of its last digit
+        (10.0, 10.4, {"abs": 0.5}, "reproduced"),
+        (10.0, 12.14, {"abs": 0.5}, "differs"),
+        (10.0, 6.2, {"abs": 0.5}, "differs"),
     ],
 )
 def test_compare_rules(paper, book, tol, status):
@@ -70,13 +106,24 @@ def test_claims_file_is_complete():
     ids = [c.id for c in claims]
     assert len(ids) == len(set(ids)) >= 35
     where = " ".join(c.where for c in claims).lower()
-    for place in ("abstract", "section 6", "conclusion", "table 1", "table 2", "fig. 6", "eq. 13"):
+    for place in (
+        "abstract",
+        "section 6",
+        "conclusion",
+        "table 1",
+        "table 2",
+        "section 5.3",
+        "eq. 13",
+    ):
         assert place in where
+    assert "fig. 6" not in where  # the parameter list is the section 5.3 example
+    assert {c.group for c in claims} == set(sc.GROUPS)
     for c in claims:
         assert c.claim and c.quote
         assert c.compute == sc.CANNOT or c.compute in sc.COMPUTE
         assert c.compute != sc.CANNOT or c.reason
         assert c.compute == sc.CANNOT or c.why, f"{c.id}: a tolerance needs its reason"
+        assert not c.criterion_unstated or c.compute != sc.CANNOT, c.id
 
 
 BAD = {
@@ -105,7 +152,7 @@ def test_bad_claims_file(tmp_path, case):
 def test_statuses_come_from_tolerances(tmp_path):
     """The same computed value is reproduced or not depending only on the tolerance."""
     p = tmp_path / "claims.yml"
-    row = "  - {{id: {i}, claim: c, quote: q, where: x, unit: '-', paper: 2.25, tolerance: {{rel: {t}}}, why: w, compute: era_ratio}}\n"
+    row = "  - {{id: {i}, claim: c, quote: q, where: x, unit: '-', paper: 1.30, tolerance: {{rel: {t}}}, why: w, compute: t1_ratio1}}\n"
     p.write_text("claims:\n" + row.format(i="tight", t=0.001) + row.format(i="loose", t=0.5))
     rows = sc.evaluate(sc.load_claims(p), presets=("as_printed",))
     assert [r["status (as_printed)"] for r in rows] == ["differs", "reproduced"]
@@ -167,10 +214,10 @@ PRINTED_KEY = {
     "C2-bra": "concl_bra",
     "C2-Cam": "concl_cam",
     "C2-bam": "concl_bam",
-    "F6-Cra": "fig6_cra",
-    "F6-bra": "fig6_bra",
-    "F6-Cam": "fig6_cam",
-    "F6-bam": "fig6_bam",
+    "S53-Cra": "fig6_cra",
+    "S53-bra": "fig6_bra",
+    "S53-Cam": "fig6_cam",
+    "S53-bam": "fig6_bam",
 }
 
 
@@ -178,8 +225,9 @@ def test_bench_claims_use_the_bench_chapters_rule():
     """Every bench number gets the status the bench chapter gives it (fl.bench.printed_agrees:
     half a unit of the last printed digit or 0.5 %), and the values the chapter glues."""
     printed = bench.load_printed(ROOT / "data" / "bench_printed.csv")
-    rows = {r["id"]: r for r in sc.evaluate(presets=("as_printed",))}
     claims = {c.id: c for c in sc.load_claims()}
+    bench_claims = [claims[cid] for cid in PRINTED_KEY]
+    rows = {r["id"]: r for r in sc.evaluate(bench_claims, presets=("as_printed",))}
     for cid, key in PRINTED_KEY.items():
         v = rows[cid]["value (as_printed)"]
         agrees = bench.printed_agrees(printed[key]["text"], v)
@@ -272,27 +320,58 @@ def test_range_miss_by_hand():
 
 
 @pytest.mark.parametrize("preset", ["as_printed", "bench_corrected"])
-def test_steady_reading_misses_both_ranges_by_a_fifth(preset):
-    """In the steady state both reductions are one number R (a = -w^2 y at every mass). R within 4
-    (1 + m) and above 6 (1 - m) needs m >= 1/5, reached at R = 4.8; R(f) rises continuously from
-    below 1 at resonance to far above 9 at 100 Hz, so it passes 4.8: the nearest miss is 20 %."""
+def test_steady_reading_misses_both_printed_ranges_by_a_tenth(preset):
+    """In the steady state both reductions are one number R (a = -w^2 y at every mass). With the
+    ranges widened by the print rule, R within 4.5 (1 + m) and above 5.5 (1 - m) needs
+    m >= 1/10, reached at R = 4.95; R(f) rises continuously from below 1 at resonance to far above
+    9.5 at 100 Hz, so it passes 4.95: the nearest miss is 10 %. The paper does not say which
+    reading it means: the status is 'cannot be checked', the book's reading 'differs'."""
     r = sc.reductions_steady(preset)
-    assert r.value == pytest.approx(20.0, abs=0.1)
-    assert sc.status_of("R-reduce-steady", preset) == "differs"
+    assert r.value == pytest.approx(10.0, abs=0.05)
+    row = sc.evaluate([c for c in sc.load_claims() if c.id == "R-reduce-steady"], (preset,))[0]
+    assert row[f"status ({preset})"] == "cannot be checked"
+    assert row[f"reading ({preset})"] == "differs"
 
 
-def test_peak_reading_against_numerical_integration():
-    """Integrated numerically from rest (solve_ivp, not the closed form the scorecard uses), the
-    surface peaks at 20 Hz are reduced 2.7-4 times (displacement) and 6-9 times (acceleration);
-    at 10 Hz the start-up transient makes the surface move more than the base."""
-    floor = fl.paper_floor(variant=2, Era=4.0, mp=150.0)
-    for f, both in ((20.0, True), (10.0, False)):
-        r = fl.simulate(floor, f, Y0=1e-3, t_end=2.0)
-        disp = 1e-3 / np.max(np.abs(r.y[:, -1]))
-        acc = (2 * np.pi * f) ** 2 * 1e-3 / np.max(np.abs(r.a[:, -1]))
-        assert bool(2.7 <= disp <= 4.0 and 6.0 <= acc <= 9.0) == both, (f, disp, acc)
-    assert sc.reductions_peak("as_printed").value == 0.0
-    assert sc.status_of("R-reduce-peak", "as_printed") == "reproduced"
+def test_chapter_values_are_read_not_recomputed(chapters):
+    """The map rows return exactly what the resonance-maps chapter glued."""
+    g = chapters["resonance_maps"]
+    assert sc.fr_range_map("as_printed", sc._Chapters(chapters)) == (
+        g["as_printed_fr_min"],
+        g["as_printed_fr_max"],
+    )
+    assert (
+        sc.era_ratio("bench_corrected", sc._Chapters(chapters)).value
+        == g["bench_corrected_ratio_max"]
+    )
+
+
+def test_missing_chapter_value_names_notebook_and_key(chapters):
+    broken = {k: dict(v) for k, v in chapters.items()}
+    del broken["resonance_maps"]["as_printed_fr_min"]
+    with pytest.raises(ValueError, match=r"chapters\['resonance_maps'\]\['as_printed_fr_min'\]"):
+        sc.fr_range_map("as_printed", sc._Chapters(broken))
+    with pytest.raises(ValueError, match="build/notebooks/afr_comparison.ipynb"):
+        sc.status_of("R-peak-10", chapters={"resonance_maps": chapters["resonance_maps"]})
+
+
+def test_scorecard_run_depends_on_every_notebook_it_reads():
+    runs = yaml.safe_load((ROOT / "book" / "manifest.yml").read_text())["runs"]
+    (run,) = [r for r in runs if r["template"] == "notebooks/scorecard.ipynb"]
+    outputs = {r["output"] for r in runs}
+    for name in sc.notebooks_read():
+        assert f"build/notebooks/{name}.ipynb" in run["depends"], name
+        assert f"notebooks/{name}.ipynb" in outputs, name  # some run makes it
+
+
+def test_reduction_peak_reading_is_the_responses_chapters(chapters):
+    for preset, nb in sc.TIME_RESPONSE.items():
+        r = sc.reductions_peak(preset, sc._Chapters(chapters))
+        assert r.value == chapters[nb]["peak_both_n"]
+        row = sc.evaluate(
+            [c for c in sc.load_claims() if c.id == "R-reduce-peak"], (preset,), chapters
+        )[0]
+        assert row[f"status ({preset})"] == "cannot be checked"  # the paper's reading is unstated
 
 
 def surface_and_plywood_by_dense_solve(floor, f):
@@ -336,37 +415,215 @@ def test_plywood_metric_limits():
         assert check(sc.plywood_metric(fl.chain(base.masses, k, base.damping), f)["of_peak"])
 
 
-def test_peak_max_near_the_one_mass_peak():
+def test_peak_max_near_the_one_mass_peak(chapters):
     """The largest peak is at Era = 4, mp = 450: the floor bouncing on its absorbers, one mass
     with damping ratio zeta = beta_2 / (2 sqrt(C_2 M)) and peak sqrt(1 + 4 zeta^2) / (2 zeta)."""
     for preset in ("as_printed", "bench_corrected"):
         floor = fl.paper_floor(variant=2, preset=preset, Era=4.0, mp=450.0)
         zeta = floor.damping[0] / (2 * np.sqrt(floor.stiffness[0] * floor.masses.sum()))
         one_mass = np.sqrt(1 + 4 * zeta**2) / (2 * zeta)
-        assert value("peak_max", preset) == pytest.approx(one_mass, rel=0.03), preset
-    assert sc.status_of("R-peak-10", "as_printed") == "differs"
-    assert sc.status_of("R-peak-10", "bench_corrected") == "reproduced"
+        value = sc.peak_max(preset, sc._Chapters(chapters)).value
+        assert value == pytest.approx(one_mass, rel=0.03), preset
+        # and against a dense solve with a brute-force peak search, at that corner
+        _, peak = first_peak(floor.masses, floor.stiffness, floor.damping)
+        assert value == pytest.approx(peak, rel=1e-4), preset
+        # "up to 10" by the print rule (10 +/- 0.5): 6.2 and 12.1 both differ
+        assert sc.status_of("R-peak-10", preset, chapters=chapters) == "differs"
 
 
-def test_map_range_at_the_corners():
-    """fr rises with Era and falls with mp: the extremes sit at the map's corners."""
-    lo, hi = sc.fr_range_map("as_printed")
-    fr_lo, _ = fl.resonance(fl.paper_floor(variant=2, Era=4.0, mp=450.0))
-    fr_hi, _ = fl.resonance(fl.paper_floor(variant=2, Era=20.0, mp=100.0))
-    assert lo == pytest.approx(fr_lo, abs=1e-3) and hi == pytest.approx(fr_hi, abs=1e-3)
+def test_map_range_at_the_corners_by_dense_solve(chapters):
+    """fr rises with Era and falls with mp: the extremes sit at the map's corners. The chapter's
+    values against a dense solve with a brute-force peak search there."""
+    for preset in ("as_printed", "bench_corrected"):
+        lo, hi = sc.fr_range_map(preset, sc._Chapters(chapters))
+        for era, mp, want in ((4.0, 450.0, lo), (20.0, 100.0, hi)):
+            f = fl.paper_floor(variant=2, preset=preset, Era=era, mp=mp)
+            fr, _ = first_peak(f.masses, f.stiffness, f.damping)
+            assert want == pytest.approx(fr, abs=1e-3), (preset, era, mp)
 
 
-def test_era_ratio_near_sqrt5_for_the_one_mass_picture():
-    # the absorbers carry ~95-99 % of the first mode's strain energy: close to sqrt(5), below it
+def test_era_ratio_near_sqrt5_for_the_one_mass_picture(chapters):
+    # the absorbers carry ~94-99 % of the first mode's strain energy: close to sqrt(5), below it
     # because the damping ratio grows as sqrt(Era) and pulls the damped peak down
-    r = value("era_ratio")
+    r = sc.era_ratio("as_printed", sc._Chapters(chapters)).value
     assert 1.9 < r < np.sqrt(5)
 
 
-def test_evaluate_has_both_presets_and_notes():
-    rows = sc.evaluate()
-    assert {"status (as_printed)", "status (bench_corrected)", "note", "claim"} <= set(rows[0])
-    statuses = {r["status (as_printed)"] for r in rows}
-    assert statuses <= {"reproduced", "differs", "cannot be checked"}
-    notes = {r["id"]: r["note"] for r in rows}
-    assert notes["R-peak-10"] == "reproduced only with the bench-corrected absorber stiffness"
+def test_load_effect_against_a_dense_solve(chapters):
+    """The fall of the first resonance from the empty to the full car at Era = 4 and 20, against
+    a dense solve with a brute-force peak search at the four corners (the one-mass undamped
+    estimate sqrt((layers + 450) / (layers + 100)) = 1.91 is only a guide: damping and, at
+    Era = 20, the membrane's share of the strain energy move the damped peaks)."""
+    factors = []
+    for era in (4.0, 20.0):
+        fr = []
+        for mp in (100.0, 450.0):
+            f = fl.paper_floor(variant=2, Era=era, mp=mp)
+            fr.append(first_peak(f.masses, f.stiffness, f.damping)[0])
+        factors.append(fr[0] / fr[1])
+    lo, hi = sc.load_effect("as_printed", sc._Chapters(chapters)).value
+    assert (lo, hi) == pytest.approx((min(factors), max(factors)), abs=1e-4)
+
+
+def test_absorber_share_against_an_eigen_solve(chapters):
+    """The absorbers' share of the first mode's strain energy at the section 5.3 example point:
+    k_0 phi_0^2 / sum_i k_i (phi_i - phi_{i-1})^2 with the mode from scipy's eigh(C, M)."""
+    from scipy.linalg import eigh
+
+    f = fl.paper_floor(variant=2, **sc.EXAMPLE)
+    M, _, C = matrices(f.masses, f.stiffness, f.damping)
+    _, vecs = eigh(C, M)
+    phi = vecs[:, 0]
+    stretch = np.diff(np.concatenate([[0.0], phi]))
+    share = 100 * f.stiffness[0] * stretch[0] ** 2 / np.sum(f.stiffness * stretch**2)
+    assert chapters["resonance_maps"]["absorber_share_fig6"] == pytest.approx(share, rel=1e-6)
+    r = sc.absorbers_decisive("as_printed", sc._Chapters(chapters))
+    assert r.value > 50 and r.value <= share
+
+
+def test_hypothesis_against_a_one_mass_closed_form():
+    """The same total mass on the absorbers alone: |H| = |k + j w b| / |k - w^2 M + j w b|;
+    the chain by dense solve. The largest improvement over the isolation band up to 100 Hz."""
+    floor = fl.paper_floor(variant=2, **sc.EXAMPLE)
+    m, k, b = floor.masses, floor.stiffness, floor.damping
+    f_iso = fl.metrics.isolation_frequency(floor)
+    f = np.geomspace(f_iso, 100.0, 1000)
+    w = 2 * np.pi * f
+    single = np.abs(k[0] + 1j * w * b[0]) / np.abs(k[0] - w**2 * m.sum() + 1j * w * b[0])
+    multi = gains(m, k, b, f)[:, -1]
+    expected = 100 * np.max(1 - multi / single)
+    assert sc.hypothesis_multilayer("as_printed").value == pytest.approx(expected, rel=1e-6)
+    assert expected < 5  # below what separates two curves: the book's reading 'differs'
+
+
+def test_variant2_advantage_against_a_dense_solve():
+    mp = np.linspace(100.0, 450.0, 36)
+    f = np.geomspace(1.0, 100.0, 1000)
+    worst = -np.inf
+    for load in mp[::5]:  # a subset of the loads: the value is a max over all of them
+        h = [
+            gains(g.masses, g.stiffness, g.damping, f)[:, -1]
+            for g in (fl.paper_floor(variant=v, Era=4.0, mp=load) for v in (1, 2))
+        ]
+        worst = max(worst, 100 * np.max(1 - h[1] / h[0]))
+    value = sc.variant2_advantage("as_printed").value
+    assert value >= worst - 1e-9 and value > 5  # lower by more than 5 % somewhere
+
+
+def test_load_range_implied_passenger_mass_by_hand():
+    """eq. 7: (450 - 100) kg/m^2 x 57 m^2 = 136 x 1.5 x mpas -> mpas = 97.8 kg."""
+    assert sc.load_range_passenger_mass("as_printed").value == pytest.approx(
+        350 * 57 / (136 * 1.5), rel=1e-12
+    )
+    row = sc.evaluate([c for c in sc.load_claims() if c.id == "M-load-range"], ("as_printed",))[0]
+    assert row["status (as_printed)"] == "cannot be checked"
+    assert row["reading (as_printed)"] == "differs"  # 98 kg is above the assumed 70-90 kg
+
+
+def test_evaluate_groups_readings_and_statuses(chapters):
+    rows = sc.evaluate(chapters=chapters)
+    assert {"status (as_printed)", "reading (bench_corrected)", "note", "group"} <= set(rows[0])
+    claims = {c.id: c for c in sc.load_claims()}
+    for r in rows:
+        for p in ("as_printed", "bench_corrected"):
+            assert r[f"status ({p})"] in {"reproduced", "differs", "cannot be checked"}
+            if claims[r["id"]].criterion_unstated:
+                assert r[f"status ({p})"] == "cannot be checked"
+                assert r[f"reading ({p})"] in {"reproduced", "differs"}
+            else:
+                assert r[f"reading ({p})"] == ""
+    by_id = {r["id"]: r for r in rows}
+    assert by_id["F9-load-effect"]["status (as_printed)"] == "reproduced"
+    assert by_id["T1-ratio1"]["group"] == "arithmetic" and by_id["F9-2.25"]["group"] == "headline"
+
+
+# ----------------------------------------------------------------------------- one place
+def test_the_papers_numbers_live_in_one_place():
+    assert paper_claims.number("resonance_empty") == (15.0, 22.0)
+    assert sc.MP_RANGE == (100.0, 450.0) and sc.ERA_RANGE == (4.0, 20.0)
+    by_id = {c.id: c for c in sc.load_claims()}
+    assert by_id["F9-full"].paper == paper_claims.number("resonance_full")
+    assert by_id["R-peak-10"].paper == paper_claims.number("peak_up_to")
+    with pytest.raises(ValueError, match="number = 'nope'"):
+        paper_claims.number("nope")
+
+
+def test_bad_numbers_section(tmp_path):
+    p = tmp_path / "c.yml"
+    p.write_text("numbers:\n  x: {value: [3, 1], unit: Hz, text: t, where: w}\nclaims: []\n")
+    with pytest.raises(ValueError, match=r"numbers.x.value = \[3, 1\]"):
+        paper_claims.numbers(p)
+    p.write_text(
+        "numbers:\n  x: {value: 1, unit: Hz, text: t, where: w}\nclaims:\n"
+        "  - {id: a, claim: c, quote: q, where: x, unit: Hz, paper: {number: y}, "
+        "tolerance: {abs: 1}, why: w, compute: t1_ratio1}\n"
+    )
+    with pytest.raises(ValueError, match="claim a: paper = "):
+        sc.load_claims(p)
+
+
+# ----------------------------------------------------------------------------- glue reader
+def test_read_glue_matches_the_test_runner(chapters_dir):
+    from notebook_runner import glued_values
+
+    path = chapters_dir / "resonance_maps.ipynb"
+    mine, theirs = read_glue(path), glued_values(path)
+    numbers = {k: v for k, v in theirs.items() if isinstance(v, int | float)}
+    assert numbers and all(
+        mine[k] == v or (v != v and mine[k] != mine[k]) for k, v in numbers.items()
+    )
+
+
+def test_read_glue_errors(tmp_path):
+    with pytest.raises(FileNotFoundError, match="execute the notebook first"):
+        read_glue(tmp_path / "none.ipynb")
+    (tmp_path / "x.ipynb").write_text("{}")
+    with pytest.raises(ValueError, match="not a notebook"):
+        read_glue(tmp_path / "x.ipynb")
+
+
+# ----------------------------------------------------------------------------- notebook
+NB = ROOT / "notebooks" / "scorecard.ipynb"
+
+
+def test_scorecard_notebook_default_parameters(tmp_path, chapters_dir):
+    g = execute(
+        NB, tmp_path / "out.ipynb", chapters_dir=str(chapters_dir), tables_dir=str(tmp_path)
+    )
+    rows = sc.evaluate(
+        chapters={n: read_glue(chapters_dir / f"{n}.ipynb") for n in sc.notebooks_read()}
+    )
+    assert g["n_claims"] == len(rows)
+    assert g["n_claims_headline"] + g["n_claims_arithmetic"] == len(rows)
+    for p in ("as_printed", "bench_corrected"):
+        assert sum(g[f"n_{s}_{p}"] for s in ("reproduced", "differs", "cannot_be_checked")) == len(
+            rows
+        )
+    assert g["status_R-peak-10_bench_corrected"] == "differs"
+    for group in sc.GROUPS:
+        text = (tmp_path / f"scorecard_{group}.md").read_text()
+        assert f":name: tbl-scorecard-{group}" in text and "background-color" in text
+
+
+def test_scorecard_notebook_other_parameters(tmp_path, chapters_dir):
+    g = execute(
+        NB,
+        tmp_path / "out.ipynb",
+        presets="as_printed",
+        chapters_dir=str(chapters_dir),
+        tables_dir=str(tmp_path),
+    )
+    assert "status_F9-range_as_printed" in g and "status_F9-range_bench_corrected" not in g
+
+
+@pytest.mark.parametrize(
+    "params, name",
+    [
+        ({"presets": "nope"}, "presets"),
+        ({"chapters_dir": "no/such/dir"}, "chapters_dir"),
+        ({"claims_file": "no/such.yml"}, "claims_file"),
+    ],
+)
+def test_scorecard_notebook_bad_parameters(tmp_path, params, name):
+    with pytest.raises(pm.PapermillExecutionError, match=name):
+        execute(NB, tmp_path / "out.ipynb", tables_dir=str(tmp_path), **params)

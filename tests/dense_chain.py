@@ -1,0 +1,56 @@
+"""Independent physics for the scorecard and inverse-fit tests: the chain's equations of motion
+assembled by hand from Newton's law and solved densely, and the first resonance found by brute
+force. Nothing here calls floorlib."""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.optimize import minimize_scalar
+
+
+def matrices(m, k, b):
+    """M, B, C of a chain whose link i joins mass i-1 (the base for i = 0) to mass i."""
+    n = len(m)
+    M, B, C = np.diag(np.asarray(m, float)), np.zeros((n, n)), np.zeros((n, n))
+    for i in range(n):
+        for K, x in ((C, k[i]), (B, b[i])):
+            K[i, i] += x
+            if i > 0:
+                K[i - 1, i - 1] += x
+                K[i, i - 1] -= x
+                K[i - 1, i] -= x
+    return M, B, C
+
+
+def gains(m, k, b, f):
+    """|Y_i/Y_0| of every mass at the frequencies f [Hz]: (C + j w B - w^2 M) Y = e0 (k0 + j w b0)."""
+    M, B, C = matrices(m, k, b)
+    w = 2 * np.pi * np.asarray(f, float)
+    A = C[None] + 1j * w[:, None, None] * B[None] - (w**2)[:, None, None] * M[None]
+    rhs = np.zeros((w.size, len(m)), complex)
+    rhs[:, 0] = k[0] + 1j * w * b[0]
+    return np.abs(np.linalg.solve(A, rhs[..., None])[..., 0])
+
+
+def first_peak(m, k, b, f_lo=0.5, f_hi=200.0, points=4000):
+    """First local maximum of the top mass's |Y/Y_0|: a dense log scan, then a bounded scalar
+    search between the scan's neighbours. Returns (frequency [Hz], peak)."""
+    f = np.geomspace(f_lo, f_hi, points)
+    g = gains(m, k, b, f)[:, -1]
+    i = int(np.argmax((g[1:-1] > g[:-2]) & (g[1:-1] >= g[2:]))) + 1
+    r = minimize_scalar(
+        lambda x: -gains(m, k, b, [x])[0, -1],
+        bounds=(f[i - 1], f[i + 1]),
+        method="bounded",
+        options={"xatol": 1e-9},
+    )
+    return float(r.x), float(-r.fun)
+
+
+def paper_chain(Cra, bra, Cam, bam, Ccov, bcov, m_beams, m_plywood, mp, Era, a, sp, S=1.0):
+    """Variant 2 lumped by hand from eq. 1-7 (masses [kg], stiffness [N/m], damping [N s/m])."""
+    m = [m_beams * S, m_plywood * S, m_plywood * S, mp * S]
+    share = S * a / sp
+    k = [Cra * Era * S, Cam * share, Cam * S, Ccov * S]
+    b = [bra * Era * S, bam * share, bam * S, bcov * S]
+    return m, k, b
