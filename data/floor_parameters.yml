@@ -9,28 +9,28 @@ parameters:
     value: 4.8e4
     unit: N/m
     description: stiffness of one rubber shock absorber
-    source: "Fig. 6 caption, printed as 'Cra = 4.8e4 N/m^3'; eq. 16 and 19 define Cra in N/m per absorber, so the unit is read as N/m (Table 1 prints 47 710 N/m)"
+    source: "section 5.3 example, printed as 'Cra = 4.8e4 N/m^3'; eq. 16 and 19 define Cra in N/m per absorber, so the unit is read as N/m (Table 1 prints 47 710 N/m)"
   bra:
     value: 0.4e3
     unit: N*s/m
     description: damping coefficient of one rubber shock absorber
-    source: "Fig. 6 caption, printed as 'beta_ra = 0.4e3 N s/m^3'; eq. 18 and 20 define it per absorber in N s/m (Table 1 prints 406 N s/m)"
+    source: "section 5.3 example, printed as 'beta_ra = 0.4e3 N s/m^3'; eq. 18 and 20 define it per absorber in N s/m (Table 1 prints 406 N s/m)"
   Era:
     value: 4.0
     unit: 1/m^2
     description: installation density of the shock absorbers (units per m^2)
-    source: "Fig. 6 caption; section 5.3: 4 units/m^2 is the base model 61-776"
+    source: "section 5.3 example; section 5.3: 4 units/m^2 is the base model 61-776"
   # --- anti-vibration membrane (layers 4 and 6) ---
   Cam:
     value: 1.03e8
     unit: N/m^3
     description: specific stiffness of the anti-vibration membrane
-    source: "Fig. 6 caption (Table 2 prints 102 715 100 N/m for a 0.5 x 0.5 m sample)"
+    source: "section 5.3 example (Table 2 prints 102 715 100 N/m for a 0.5 x 0.5 m sample)"
   bam:
     value: 1.36e3
     unit: N*s/m^3
     description: specific damping coefficient of the anti-vibration membrane
-    source: "Fig. 6 caption (Table 2 prints 1 360 N s/m for the sample)"
+    source: "section 5.3 example (Table 2 prints 1 360 N s/m for the sample)"
   a:
     value: 0.100
     unit: m
@@ -41,12 +41,12 @@ parameters:
     value: 2.8e8
     unit: N/m^3
     description: specific stiffness of the PVC floor covering
-    source: "Fig. 6 caption ('Cvol'); eq. 6 calls it Ccov"
+    source: "section 5.3 example ('Cvol'); eq. 6 calls it Ccov"
   bcov:
     value: 1.8e3
     unit: N*s/m^3
     description: specific damping coefficient of the PVC floor covering
-    source: "Fig. 6 caption ('beta_vol'); eq. 6 calls it beta_cov"
+    source: "section 5.3 example ('beta_vol'); eq. 6 calls it beta_cov"
   # --- rigid layers ---
   rho_w:
     value: 500.0
@@ -82,12 +82,12 @@ parameters:
     value: 150.0
     unit: kg/m^2
     description: specific mass of the passenger and seat load (eq. 7)
-    source: "Fig. 6 caption ('mp = 150 kg' with S = 1 m^2); section 5.1: 100-450 kg/m^2 from empty to 150 % load"
+    source: "section 5.3 example ('mp = 150 kg' with S = 1 m^2); section 5.1: 100-450 kg/m^2 from empty to 150 % load"
   S:
     value: 1.0
     unit: m^2
     description: area of the estimated floor section
-    source: "Fig. 6 caption"
+    source: "section 5.3 example"
 
 variants:
   1:
@@ -128,7 +128,7 @@ presets:
     Cam:
       value: 3.62e+8
       unit: N/m^3
-      source: "eq. 15 applied to Table 2 (m_w = 146.7 kg, T = 0.008 s) per 0.5 x 0.5 m sample area: 9.05e7 N/m / 0.25 m^2; the paper multiplies by the area (2.6e7) and Fig. 6 uses the per-sample N/m value"
+      source: "eq. 15 applied to Table 2 (m_w = 146.7 kg, T = 0.008 s) per 0.5 x 0.5 m sample area: 9.05e7 N/m / 0.25 m^2; the paper multiplies by the area (2.6e7) and the section 5.3 example uses the per-sample N/m value"
     bam:
       value: 1.056e+4
       unit: N*s/m^3

@@ -159,7 +159,7 @@ def paper_floor(
     ----------
     variant : 1 or 2
     preset : str
-        A named override set of the parameter file: ``"as_printed"`` (the Fig. 6 values) or
+        A named override set of the parameter file: ``"as_printed"`` (the section 5.3 example values) or
         ``"bench_corrected"`` (absorber stiffness recomputed from Table 1).
     path : path, optional
         Another parameter file.

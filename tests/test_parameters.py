@@ -50,7 +50,7 @@ def test_lumped_values_follow_equations_1_to_7():
 
 
 def test_fig6_values_by_hand():
-    floor = fl.paper_floor(variant=2)  # Fig. 6: Cra = 4.8e4, Era = 4, S = 1 -> C2 = 1.92e5 N/m
+    floor = fl.paper_floor(variant=2)  # section 5.3: Cra = 4.8e4, Era = 4, S = 1 -> C2 = 1.92e5 N/m
     assert floor.stiffness[0] == pytest.approx(4.8e4 * 4)
     assert floor.damping[0] == pytest.approx(400 * 4)
     assert floor.masses[-1] == pytest.approx(150.0)

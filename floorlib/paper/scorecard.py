@@ -82,7 +82,7 @@ ERA_RANGE = _N("era_range")
 MP_RANGE = _N("load_range")
 #: the design point of the paper's section 5.3 example (S = 1 m^2)
 EXAMPLE = {"Era": _N("example_era"), "mp": _N("example_load")}
-FIG6 = EXAMPLE  # the old name (the list is the section 5.3 example, not a caption of Fig. 6)
+
 #: the paper's reduction ranges, base -> floor surface (section 6): "2.7-4 times", "6-9 times"
 REDUCTION_RANGES = {
     "displacement": _N("reduction_displacement"),
@@ -974,7 +974,7 @@ def elastic_layers_variant2(preset):
 
 def eq13_agreement(preset):
     """Share of the terms of the printed eq. 13 that agree with Lagrange's equation [-]."""
-    r = eq13_terms(paper_floor(variant=2, preset=preset, **FIG6))
+    r = eq13_terms(paper_floor(variant=2, preset=preset, **EXAMPLE))
     detail = (
         f"{r['agree']} of {r['terms']} terms agree, {r['opposite']} have the right magnitude and "
         f"the opposite sign, {r['other']} differ otherwise"
