@@ -22,6 +22,7 @@ ROOT = Path(__file__).resolve().parents[1]
 # The chapter notebooks the scorecard reads, executed once for these tests on smaller grids
 # than the book's (every value tested here is checked against hand physics, not the grid).
 CHAPTER_RUNS = {
+    "bench": ("bench", {}),
     "resonance_maps": ("resonance_maps", {"n_grid": 21}),
     "afr_comparison": ("afr_comparison", {"load_points": 15}),
     "time_response_v2": ("time_response", {"frequencies": [20.0], "sweep": [1.0, 100.0, 40]}),
@@ -149,12 +150,12 @@ def test_bad_claims_file(tmp_path, case):
         sc.load_claims(p)
 
 
-def test_statuses_come_from_tolerances(tmp_path):
+def test_statuses_come_from_tolerances(tmp_path, chapters):
     """The same computed value is reproduced or not depending only on the tolerance."""
     p = tmp_path / "claims.yml"
     row = "  - {{id: {i}, claim: c, quote: q, where: x, unit: '-', paper: 1.30, tolerance: {{rel: {t}}}, why: w, compute: t1_ratio1}}\n"
     p.write_text("claims:\n" + row.format(i="tight", t=0.001) + row.format(i="loose", t=0.5))
-    rows = sc.evaluate(sc.load_claims(p), presets=("as_printed",))
+    rows = sc.evaluate(sc.load_claims(p), ("as_printed",), chapters)
     assert [r["status (as_printed)"] for r in rows] == ["differs", "reproduced"]
 
 
@@ -221,13 +222,13 @@ PRINTED_KEY = {
 }
 
 
-def test_bench_claims_use_the_bench_chapters_rule():
+def test_bench_claims_use_the_bench_chapters_rule(chapters):
     """Every bench number gets the status the bench chapter gives it (fl.bench.printed_agrees:
     half a unit of the last printed digit or 0.5 %), and the values the chapter glues."""
     printed = bench.load_printed(ROOT / "data" / "bench_printed.csv")
     claims = {c.id: c for c in sc.load_claims()}
     bench_claims = [claims[cid] for cid in PRINTED_KEY]
-    rows = {r["id"]: r for r in sc.evaluate(bench_claims, presets=("as_printed",))}
+    rows = {r["id"]: r for r in sc.evaluate(bench_claims, ("as_printed",), chapters)}
     for cid, key in PRINTED_KEY.items():
         v = rows[cid]["value (as_printed)"]
         agrees = bench.printed_agrees(printed[key]["text"], v)
@@ -334,7 +335,15 @@ def test_steady_reading_misses_both_printed_ranges_by_a_tenth(preset):
 
 
 def test_chapter_values_are_read_not_recomputed(chapters):
-    """The map rows return exactly what the resonance-maps chapter glued."""
+    """The map rows return exactly what the resonance-maps chapter glued; the bench rows the
+    bench chapter's values, which agree with the scorecard's own arithmetic on the tables."""
+    rows = {r["id"]: r for r in sc.evaluate(sc.load_claims(), ("as_printed",), chapters)}
+    claims = {c.id: c for c in sc.load_claims()}
+    for cid, row in rows.items():
+        key = sc.BENCH_KEYS.get(claims[cid].compute)
+        if key:
+            assert row["value (as_printed)"] == chapters["bench"][key], cid
+            assert row["value (as_printed)"] == pytest.approx(value(claims[cid].compute), rel=1e-12)
     g = chapters["resonance_maps"]
     assert sc.fr_range_map("as_printed", sc._Chapters(chapters)) == (
         g["as_printed_fr_min"],

@@ -491,10 +491,35 @@ def compare(paper, book, tolerance: dict) -> tuple[str, str]:
     return DIFFERS, f"{_number(book)} lies outside {format_value(paper)} widened to {widened}"
 
 
+#: the bench rows: the bench chapter's glue key of each value (notebooks/bench.ipynb computes
+#: them with fl.bench; the facts in the detail are still worked out here from the tables)
+BENCH_KEYS = {
+    "t1_ratio1": "t1_ratio1",
+    "t1_log_decrement_ratios": "t1_delta_paper",
+    "t1_log_decrement_amplitudes": "t1_delta_meanlog",
+    "t1_period": "t1_T",
+    "t1_stiffness_n": "t1_k_total",
+    "t1_stiffness_one": "t1_k_one",
+    "t1_damping_n": "t1_c_total",
+    "t1_damping_one": "t1_c_one",
+    "t1_damping_one_amplitudes": "t1_c_one_meanlog",
+    "t2_log_decrement": "t2_delta_meanlog",
+    "t2_period_stamps": "t2_T_span",
+    "t2_period_row": "t2_T_row_mean",
+    "t2_stiffness": "t2_k",
+    "t2_damping": "t2_c",
+    "membrane_specific_stiffness": "sp_Cam",
+    "membrane_specific_damping": "sp_bam",
+}
+
+
 def _run(c: Claim, preset: str, chapters: _Chapters) -> Computed:
     fn = COMPUTE[c.compute]
-    result = fn(preset, chapters) if c.compute in READS else fn(preset)
-    return result if isinstance(result, Computed) else Computed(result)
+    result = fn(preset, chapters) if c.compute in _CHAPTER_FUNCTIONS else fn(preset)
+    result = result if isinstance(result, Computed) else Computed(result)
+    if c.compute in BENCH_KEYS:  # the value is the bench chapter's
+        result = Computed(chapters.get("bench", BENCH_KEYS[c.compute]), result.text, result.detail)
+    return result
 
 
 def evaluate(
@@ -1294,3 +1319,7 @@ COMPUTE = {
         admissible_era,
     )
 }
+
+#: the computations that take the chapters' values as an argument
+_CHAPTER_FUNCTIONS = frozenset(READS)
+READS.update({name: ["bench"] for name in BENCH_KEYS})
