@@ -15,32 +15,32 @@ parameters:
     unit: N/m
     plausible: {min: 1.0e3, max: 1.0e7, why: "rubber mounts under railway floors are 1e4-1e6 N/m each (Table 1: 4.8e4 printed, 1.9e5 recomputed); N/m^3-sized or mm-based slips fall outside"}
     description: stiffness of one rubber shock absorber
-    source: "Fig. 6 caption, printed as 'Cra = 4.8e4 N/m^3'; eq. 16 and 19 define Cra in N/m per absorber, so the unit is read as N/m (Table 1 prints 47 710 N/m)"
+    source: "section 5.3 example, printed as 'Cra = 4.8e4 N/m^3'; eq. 16 and 19 define Cra in N/m per absorber, so the unit is read as N/m (Table 1 prints 47 710 N/m)"
   bra:
     value: 0.4e3
     unit: N*s/m
     plausible: {min: 1.0, max: 1.0e5, why: "a damping ratio 0.01-0.5 of one absorber under 10-200 kg gives 1-1e4 N s/m (Table 1: 406)"}
     description: damping coefficient of one rubber shock absorber
-    source: "Fig. 6 caption, printed as 'beta_ra = 0.4e3 N s/m^3'; eq. 18 and 20 define it per absorber in N s/m (Table 1 prints 406 N s/m)"
+    source: "section 5.3 example, printed as 'beta_ra = 0.4e3 N s/m^3'; eq. 18 and 20 define it per absorber in N s/m (Table 1 prints 406 N s/m)"
   Era:
     value: 4.0
     unit: 1/m^2
     plausible: {min: 0.5, max: 50.0, why: "the paper maps 4-20 units/m^2; a designer may place absorbers sparser or denser, so outside only warns", outside: warn}
     description: installation density of the shock absorbers (units per m^2)
-    source: "Fig. 6 caption; section 5.3: 4 units/m^2 is the base model 61-776"
+    source: "section 5.3 example; section 5.3: 4 units/m^2 is the base model 61-776"
   # --- anti-vibration membrane (layers 4 and 6) ---
   Cam:
     value: 1.03e8
     unit: N/m^3
     plausible: {min: 1.0e6, max: 1.0e10, why: "elastomer membranes of a few mm are 1e7-1e9 N/m^3 (Fig. 6: 1.03e8, Table 2 recomputed: 3.6e8)"}
     description: specific stiffness of the anti-vibration membrane
-    source: "Fig. 6 caption (Table 2 prints 102 715 100 N/m for a 0.5 x 0.5 m sample)"
+    source: "section 5.3 example (Table 2 prints 102 715 100 N/m for a 0.5 x 0.5 m sample)"
   bam:
     value: 1.36e3
     unit: N*s/m^3
     plausible: {min: 1.0, max: 1.0e6, why: "specific damping of thin elastomer layers, 1e2-1e5 N s/m^3 (Fig. 6: 1.36e3, Table 2: 1.06e4)"}
     description: specific damping coefficient of the anti-vibration membrane
-    source: "Fig. 6 caption (Table 2 prints 1 360 N s/m for the sample)"
+    source: "section 5.3 example (Table 2 prints 1 360 N s/m for the sample)"
   a:
     value: 0.100
     unit: m
@@ -53,13 +53,13 @@ parameters:
     unit: N/m^3
     plausible: {min: 1.0e6, max: 1.0e11, why: "PVC and rubber floor coverings of 2-5 mm are 1e7-1e10 N/m^3 (Fig. 6: 2.8e8)"}
     description: specific stiffness of the PVC floor covering
-    source: "Fig. 6 caption ('Cvol'); eq. 6 calls it Ccov"
+    source: "section 5.3 example ('Cvol'); eq. 6 calls it Ccov"
   bcov:
     value: 1.8e3
     unit: N*s/m^3
     plausible: {min: 1.0, max: 1.0e6, why: "specific damping of a thin covering, like the membrane's (Fig. 6: 1.8e3)"}
     description: specific damping coefficient of the PVC floor covering
-    source: "Fig. 6 caption ('beta_vol'); eq. 6 calls it beta_cov"
+    source: "section 5.3 example ('beta_vol'); eq. 6 calls it beta_cov"
   # --- rigid layers ---
   rho_w:
     value: 500.0
@@ -101,13 +101,13 @@ parameters:
     unit: kg/m^2
     plausible: {min: 10.0, max: 1000.0, why: "from the seats of an empty car to crush load (8 passengers/m^2 of 80 kg is 640 kg/m^2); the paper uses 100-450; g/m^2 slips fall outside"}
     description: specific mass of the passenger and seat load (eq. 7)
-    source: "Fig. 6 caption ('mp = 150 kg' with S = 1 m^2); section 5.1: 100-450 kg/m^2 from empty to 150 % load"
+    source: "section 5.3 example ('mp = 150 kg' with S = 1 m^2); section 5.1: 100-450 kg/m^2 from empty to 150 % load"
   S:
     value: 1.0
     unit: m^2
     plausible: {min: 0.01, max: 100.0, why: "the paper's section is 1 m^2; a whole car floor is about 60 m^2; a user may model any section, so outside only warns", outside: warn}
     description: area of the estimated floor section
-    source: "Fig. 6 caption"
+    source: "section 5.3 example"
 
 variants:
   1:
@@ -148,7 +148,7 @@ presets:
     Cam:
       value: 3.62e+8
       unit: N/m^3
-      source: "eq. 15 applied to Table 2 (m_w = 146.7 kg, T = 0.008 s) per 0.5 x 0.5 m sample area: 9.05e7 N/m / 0.25 m^2; the paper multiplies by the area (2.6e7) and Fig. 6 uses the per-sample N/m value"
+      source: "eq. 15 applied to Table 2 (m_w = 146.7 kg, T = 0.008 s) per 0.5 x 0.5 m sample area: 9.05e7 N/m / 0.25 m^2; the paper multiplies by the area (2.6e7) and the section 5.3 example uses the per-sample N/m value"
     bam:
       value: 1.056e+4
       unit: N*s/m^3
