@@ -209,6 +209,9 @@ def floor_data(fl) -> dict:
 def resonance_settings(fl) -> dict:
     """The defaults of ``fl.resonance`` (tolerance [Hz], window, scan points)."""
     sig = inspect.signature(fl.resonance).parameters
+    missing = [k for k in ("tol", "window", "points") if k not in sig]
+    if missing:
+        raise ValueError(f"fl.resonance: no parameter(s) {missing}; the page ports its search")
     return {
         "tol": float(sig["tol"].default),
         "window": [float(v) for v in sig["window"].default],
