@@ -78,7 +78,7 @@ def test_a_variant_key_that_is_not_a_number_is_a_clear_error(tmp_path):
     assert "\n  1:\n" in text
     p = tmp_path / "fp.yml"
     p.write_text(text.replace("\n  1:\n", "\n  two:\n", 1))
-    with pytest.raises(ValueError, match=r"variants: key 'two'; expected a variant number"):
+    with pytest.raises(ValueError, match=r"variant key = 'two': expected an integer variant number"):
         load_parameters(p)
 
 

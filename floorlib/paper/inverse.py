@@ -31,10 +31,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import least_squares
 
-from ..floor import Floor, lumped_link, lumped_mass
-from ..parameters import load_parameters
+from ..floor import Floor
 from ..response import resonance
 from .claims import number
+from .floor import lumped_link, lumped_mass
+from .parameters import load_parameters
 
 __all__ = [
     "BOUNDS",
