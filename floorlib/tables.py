@@ -32,12 +32,13 @@ floorlib.tables.TableError: ...t.csv, line 2, column 'A': value '' (a blank cell
 from __future__ import annotations
 
 import csv
-import functools
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+
+from .units import UNIT_ERRORS, registry
 
 __all__ = ["Column", "Table", "TableError", "read_table"]
 
@@ -105,23 +106,27 @@ class Table:
         return len(self.lines)
 
     def printed(self, name: str) -> np.ndarray:
-        """A number column without its declared trailing blanks (the values the source prints)."""
+        """A number column without its declared trailing blanks (the values the source prints).
+
+        Parameters
+        ----------
+        name : str
+            The column's name, as declared in its `Column` (without the ``[unit]`` part).
+
+        Returns
+        -------
+        numpy.ndarray
+            The column's leading values, in the column's declared unit, up to the first of its
+            trailing blank cells (all of them if it has none).
+        """
         n = sum(1 for s in self.text[name] if s)
         return np.asarray(self.values[name][:n])
 
 
-@functools.lru_cache(maxsize=1)
-def _ureg():
-    import pint
-
-    return pint.UnitRegistry()
-
-
 def _factor(where: str, printed: str, expected: str) -> float:
-    ureg = _ureg()
     try:
-        q = ureg.Quantity(1.0, printed or "dimensionless")
-    except Exception:
+        q = registry().Quantity(1.0, printed or "dimensionless")
+    except UNIT_ERRORS:
         raise TableError(f"{where}: unit {printed!r} is not a unit pint knows") from None
     if not q.is_compatible_with(expected):
         raise TableError(f"{where}: unit {printed!r} is not compatible with {expected!r}")

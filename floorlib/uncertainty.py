@@ -80,7 +80,8 @@ def uniform_samples(ranges: Mapping, n: int, seed=0) -> dict[str, np.ndarray]:
     Parameters
     ----------
     ranges : mapping of str -> (float, float)
-        ``{name: (low, high)}`` in the parameter's unit.
+        ``{name: (low, high)}``: the finite range of every parameter, ``low <= high``
+        [the parameter's own unit, e.g. N/m for a stiffness; the samples are in the same unit].
     n : int
         Number of samples, >= 1.
     seed : int or numpy.random.Generator
@@ -89,6 +90,7 @@ def uniform_samples(ranges: Mapping, n: int, seed=0) -> dict[str, np.ndarray]:
     Returns
     -------
     dict of str -> numpy.ndarray, shape ``(n,)``
+        The samples of every parameter, in the unit of its range.
 
     Examples
     --------
@@ -110,14 +112,18 @@ def resample(draws: Mapping, n: int, seed=0) -> dict[str, np.ndarray]:
 
     Parameters
     ----------
-    draws : mapping of str -> array_like, shape ``(N,)`` each (one common N)
+    draws : mapping of str -> array_like, shape ``(N,)`` each (one common N >= 1)
+        ``{name: values}``: the joint draws, row ``j`` of every array from draw ``j``
+        [each quantity's own unit, kept in the resampled rows].
     n : int
         Number of rows to draw, >= 1.
     seed : int or numpy.random.Generator
+        Seed (or generator) of the row indices, drawn uniformly with replacement.
 
     Returns
     -------
     dict of str -> numpy.ndarray, shape ``(n,)``
+        The resampled rows of every quantity, in its unit.
     """
     n = _count("n", n)
     arrays = {k: np.asarray(v, dtype=float).ravel() for k, v in draws.items()}
@@ -135,12 +141,16 @@ def combine(*sample_sets: Mapping, how: Mapping | None = None) -> dict[str, np.n
     Parameters
     ----------
     *sample_sets : mappings of str -> numpy.ndarray, shape ``(n,)``
+        Sample sets with one common number of samples ``n`` [each parameter's own unit; a
+        set combined by ``"multiply"`` is typically a dimensionless factor].
     how : mapping of str -> {"multiply", "add"}, optional
-        For names that occur in more than one set (default: such a name is an error).
+        For names that occur in more than one set (default: such a name is an error):
+        ``"multiply"`` takes the product of their samples, ``"add"`` the sum.
 
     Returns
     -------
     dict of str -> numpy.ndarray
+        Every name once, with its (combined) samples, shape ``(n,)``.
     """
     how = dict(how or {})
     out: dict[str, np.ndarray] = {}
@@ -192,24 +202,72 @@ class Propagation:
         """Central percentile interval ``(low, high)`` of an output over the samples.
 
         NaN samples (a model that found no value) are ignored; :meth:`missing` counts them.
-        Scalars for a scalar output, arrays of the output's shape otherwise (a band).
+
+        Parameters
+        ----------
+        name : str
+            The output's name (a key of `outputs`).
+        confidence : float
+            Confidence level of the interval, in (0, 1), e.g. 0.95 [-]; the ends are the
+            ``50 (1 - confidence)`` and ``50 (1 + confidence)`` percentiles.
+
+        Returns
+        -------
+        (low, high) : tuple of float or of numpy.ndarray
+            Scalars for a scalar output, arrays of the output's shape otherwise (a band)
+            [the output's unit].
         """
         q = 50.0 * (1.0 - _confidence(confidence))
         lo, hi = np.nanpercentile(self._get(name), [q, 100.0 - q], axis=0)
         return (float(lo), float(hi)) if np.ndim(lo) == 0 else (lo, hi)
 
     def median(self, name: str):
-        """Median of an output over the samples (a float or an array of the output's shape)."""
+        """Median of an output over the samples (NaN samples ignored).
+
+        Parameters
+        ----------
+        name : str
+            The output's name (a key of `outputs`).
+
+        Returns
+        -------
+        float or numpy.ndarray
+            A float for a scalar output, an array of the output's shape otherwise
+            [the output's unit].
+        """
         m = np.nanmedian(self._get(name), axis=0)
         return float(m) if np.ndim(m) == 0 else m
 
     def std_log(self, name: str):
-        """Standard deviation of ``ln`` of a positive output over the samples."""
+        """Standard deviation of ``ln`` of a positive output over the samples (NaN ignored).
+
+        Parameters
+        ----------
+        name : str
+            The output's name (a key of `outputs`); its samples must be positive.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            The sample standard deviation (``ddof=1``) of ``ln y`` [-], a float for a scalar
+            output, an array of the output's shape otherwise.
+        """
         s = np.nanstd(np.log(self._get(name)), axis=0, ddof=1)
         return float(s) if np.ndim(s) == 0 else s
 
     def missing(self, name: str) -> int:
-        """Number of NaN values of an output (all axes)."""
+        """Number of NaN values of an output (all axes).
+
+        Parameters
+        ----------
+        name : str
+            The output's name (a key of `outputs`).
+
+        Returns
+        -------
+        int
+            How many values (over the samples and the output's grid) are NaN.
+        """
         return int(np.isnan(self._get(name)).sum())
 
 
@@ -228,7 +286,8 @@ def propagate(model: Callable, samples: Mapping, *, sample_axes: int = 0) -> Pro
         ``model(**params) -> {output: array}``, vectorised: given parameter arrays of shape
         ``(n,) + (1,) * sample_axes`` it returns outputs of shape ``(n,) + ...``.
     samples : mapping of str -> numpy.ndarray, shape ``(n,)``
-        Joint samples (one row per sample).
+        Joint samples, one row per sample, passed to ``model`` by name [each parameter in
+        the unit the model expects].
     sample_axes : int
         Trailing length-1 axes added to every sample array, so that the samples broadcast
         against a design grid of that many axes built inside the model.
@@ -264,7 +323,24 @@ def propagate(model: Callable, samples: Mapping, *, sample_axes: int = 0) -> Pro
 
 
 def log_sd(samples: Mapping) -> dict[str, float]:
-    """Standard deviation of ``ln p`` of every sampled parameter (for :func:`linearised`)."""
+    """Standard deviation of ``ln p`` of every sampled parameter (for :func:`linearised`).
+
+    Parameters
+    ----------
+    samples : mapping of str -> array_like
+        Positive samples of every parameter [any unit: a unit is a factor on ``p``, which does
+        not change the spread of ``ln p``].
+
+    Returns
+    -------
+    dict of str -> float
+        The sample standard deviation (``ddof=1``) of ``ln p`` of every parameter [-].
+
+    Examples
+    --------
+    >>> round(log_sd({"k": [1.0, np.e]})["k"], 6)
+    0.707107
+    """
     return {
         k: float(np.std(np.log(np.asarray(v, dtype=float)), ddof=1)) for k, v in samples.items()
     }
@@ -292,7 +368,22 @@ class Linearised:
     parameter_sd: dict
 
     def interval(self, name: str, confidence: float = 0.95):
-        """``nominal * exp(-+ z sd)``: the interval if ``ln y`` were normal about the nominal."""
+        """``nominal * exp(-+ z sd)``: the interval if ``ln y`` were normal about the nominal.
+
+        Parameters
+        ----------
+        name : str
+            The output's name (a key of `sd`).
+        confidence : float
+            Confidence level of the interval, in (0, 1), e.g. 0.95 [-]; ``z`` is the standard
+            normal quantile of ``(1 + confidence) / 2``.
+
+        Returns
+        -------
+        (low, high) : tuple of float or of numpy.ndarray
+            Scalars for a scalar output, arrays of the output's shape otherwise
+            [the output's unit].
+        """
         if name not in self.sd:
             raise ValueError(f"output: {name!r} unknown; expected one of {sorted(self.sd)}")
         z = stats.norm.ppf(0.5 + 0.5 * _confidence(confidence))
@@ -301,7 +392,18 @@ class Linearised:
         return (float(lo), float(hi)) if np.ndim(lo) == 0 else (lo, hi)
 
     def shares(self, name: str) -> dict[str, np.ndarray]:
-        """Share of every parameter in ``var(ln y)`` [-] (they add up to 1)."""
+        """Share of every parameter in ``var(ln y)`` [-] (they add up to 1).
+
+        Parameters
+        ----------
+        name : str
+            The output's name (a key of `sensitivity`).
+
+        Returns
+        -------
+        dict of str -> numpy.ndarray
+            ``(S_i sd_i)^2 / var(ln y)`` of every parameter [-], of the output's shape.
+        """
         var = {p: (self.sensitivity[name][p] * s) ** 2 for p, s in self.parameter_sd.items()}
         total = sum(var.values())
         return {p: v / total for p, v in var.items()}
@@ -315,12 +417,13 @@ def linearised(model: Callable, nominal: Mapping, sd: Mapping, step: float = 0.0
     model : callable
         ``model(**params) -> {output: array}`` (as for :func:`propagate`).
     nominal : mapping of str -> float
-        The nominal value of every parameter in ``sd`` (> 0), and any fixed ones.
+        The nominal value of every parameter in ``sd`` (> 0), and any fixed ones [each
+        parameter in the unit the model expects].
     sd : mapping of str -> float
-        Standard deviation of ``ln p`` of each varied parameter (:func:`log_sd`); the
-        parameters are taken as independent.
+        Standard deviation of ``ln p`` of each varied parameter (:func:`log_sd`), finite and
+        >= 0 [-]; the parameters are taken as independent.
     step : float
-        Log step ``h`` of the central differences, ``0 < h < 0.5``.
+        Log step ``h`` of the central differences, ``0 < h < 0.5`` [-] (0.01 is a 1 % step).
 
     Returns
     -------
@@ -373,11 +476,13 @@ def convergence(
     factor : int
         Refinement factor, >= 2.
     confidence : float
+        Confidence level of the compared intervals, in (0, 1) [-] (see
+        :meth:`Propagation.interval`).
 
     Returns
     -------
     dict of str -> float
-        ``max |end(factor n) / end(n) - 1|`` over both ends (and over the output's grid).
+        ``max |end(factor n) / end(n) - 1|`` over both ends (and over the output's grid) [-].
     """
     n = _count("n", n)
     factor = _count("factor", factor, low=2)
