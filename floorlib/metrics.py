@@ -10,6 +10,11 @@ Two kinds, both from a :class:`floorlib.TimeResponse`:
 - peak: the largest ``|y0(t)|`` over the largest ``|y_i(t)|`` over the whole record, start-up
   transient included. The transient rings at the chain's own frequencies, not at the excitation
   frequency, so here the two reductions differ.
+
+Peaks are read with :func:`peak`: the largest sample, each local maximum refined by the
+parabola through it and its neighbours. On a record that samples every frequency present
+finely (the default grid of :func:`floorlib.timedomain.output_times`) the reading is converged:
+refining the sampling changes it by far less than 0.1 % (tests/test_peaks.py).
 """
 
 from __future__ import annotations
@@ -40,8 +45,59 @@ class Reduction:
 
 
 def base_acceleration(response: TimeResponse) -> np.ndarray:
-    """Base acceleration ``y0''(t) = -w^2 Y0 sin(w t)`` [m/s^2] at the response's times."""
+    """Base acceleration ``y0''(t)`` [m/s^2] at the response's times.
+
+    The record's own ``a0`` where it has one (smooth starts), else ``-w^2 y0`` (the sine)."""
+    if getattr(response, "a0", None) is not None:
+        return np.asarray(response.a0)
     return -((2 * np.pi * response.f) ** 2) * response.y0
+
+
+def peak(t, x) -> np.ndarray:
+    """Largest ``|x|`` over a record, each local maximum refined by a parabola [units of x].
+
+    Parameters
+    ----------
+    t : array_like, shape (nt,)
+        Increasing times [s] (need not be uniform).
+    x : array_like, shape (nt,) or (nt, k)
+        Samples.
+
+    Returns
+    -------
+    float or numpy.ndarray of shape (k,)
+        The end samples and every interior local maximum of ``|x|``, the latter replaced by
+        the vertex of the parabola through it and its two neighbours (never below the
+        sample); the largest of these.
+
+    Examples
+    --------
+    >>> t = np.linspace(0.0, 1.0, 41)  # 8 samples per period: the samples miss the crest
+    >>> round(float(np.max(np.abs(np.sin(2 * np.pi * 5 * t + 0.3)))), 4)
+    0.9887
+    >>> round(float(peak(t, np.sin(2 * np.pi * 5 * t + 0.3))), 4)
+    0.9999
+    """
+    t = np.asarray(t, dtype=float)
+    x = np.asarray(x, dtype=float)
+    flat = x.ndim == 1
+    ax = np.abs(x.reshape(x.shape[0], -1))
+    out = np.max(ax[[0, -1]], axis=0)
+    if ax.shape[0] >= 3:
+        y0, y1, y2 = ax[:-2], ax[1:-1], ax[2:]
+        t0, t1, t2 = t[:-2, None], t[1:-1, None], t[2:, None]
+        local = (y1 >= y0) & (y1 >= y2) & (y1 > 0)
+        # the parabola through (t0, y0), (t1, y1), (t2, y2): Newton's divided differences
+        d1 = (y1 - y0) / (t1 - t0)
+        d2 = (y2 - y1) / (t2 - t1)
+        c2 = (d2 - d1) / (t2 - t0)  # curvature / 2, < 0 at a strict maximum
+        with np.errstate(divide="ignore", invalid="ignore"):
+            tv = 0.5 * (t0 + t1) - d1 / (2 * c2)
+            top = y0 + d1 * (tv - t0) + c2 * (tv - t0) * (tv - t1)
+        good = local & (c2 < 0) & (tv >= t0) & (tv <= t2)
+        refined = np.where(good, np.maximum(top, y1), np.where(local, y1, 0.0))
+        out = np.maximum(out, np.max(refined, axis=0))
+    return float(out[0]) if flat else out
 
 
 def reduction(response: TimeResponse, periods: int = 5) -> Reduction:
@@ -60,14 +116,58 @@ def reduction(response: TimeResponse, periods: int = 5) -> Reduction:
     base_amp = steady_amplitude(response.t, base, f, periods)
     disp = steady_amplitude(response.t, response.y, f, periods)
     acc = steady_amplitude(response.t, response.a, f, periods)
-    a0 = np.max(np.abs(base[:, 1]))
+    y0_peak, a0_peak = peak(response.t, base)
     return Reduction(
         f=f,
         displacement_steady=base_amp[0] / disp,
         acceleration_steady=base_amp[1] / acc,
-        displacement_peak=np.max(np.abs(response.y0)) / np.max(np.abs(response.y), axis=0),
-        acceleration_peak=a0 / np.max(np.abs(response.a), axis=0),
+        displacement_peak=y0_peak / peak(response.t, response.y),
+        acceleration_peak=a0_peak / peak(response.t, response.a),
     )
+
+
+def start_up_reduction(
+    floor: Floor,
+    f: float,
+    Y0: float = 1e-3,
+    t_end: float | None = None,
+    ramp_periods: float = 0.0,
+    points_per_period: int = 40,
+) -> Reduction:
+    """Converged reductions of a record from rest, from the exact response.
+
+    :func:`reduction` of :func:`floorlib.transient.exact_response` on the mode-resolved grid:
+    the peaks include the start-up transient of every mode, read to well under 0.1 %.
+
+    Parameters
+    ----------
+    floor : Floor
+        A single design.
+    f : float
+        Excitation frequency [Hz].
+    Y0 : float
+        Base displacement amplitude [m].
+    t_end : float, optional
+        Record length [s]; default max(2 s, 20 periods), and at least the smooth start plus
+        8 periods.
+    ramp_periods : float
+        0: the sine from rest (the paper's start, with its velocity jump); >= 1: a
+        raised-cosine smooth start over that many periods.
+    points_per_period : int
+        Samples per period of the fastest motion alive.
+
+    Examples
+    --------
+    >>> import floorlib as fl
+    >>> red = start_up_reduction(fl.chain([100.0], [4e5], [400.0]), 30.0, ramp_periods=3)
+    >>> bool(red.acceleration_peak[0] > 1)
+    True
+    """
+    from .transient import exact_response
+
+    if t_end is None:
+        t_end = max(2.0, 20.0 / f, (float(ramp_periods) + 8.0) / f)
+    return reduction(exact_response(floor, f, Y0, t_end, points_per_period, ramp_periods))
 
 
 def steady_reduction(floor: Floor, f) -> np.ndarray:

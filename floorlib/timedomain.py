@@ -1,9 +1,22 @@
-"""Time-domain response to y0(t) = Y0 sin(2 pi f t) from rest, by numerical integration.
+"""Time-domain response to a harmonic base motion from rest, by numerical integration.
 
 The paper integrated its eq. 13 with Mathcad's Odesolve; here the first-order form
 x = (q, q') of M q'' + B q' + C q = b0 y0' + c0 y0 is integrated with
 ``scipy.integrate.solve_ivp``. Accelerations come from the equations of motion at each
 output time (not from differentiating a numerical solution).
+
+Two starts of the base motion (:func:`base_motion`):
+
+- the paper's, ``y0 = Y0 sin(2 pi f t)`` from rest: the base velocity jumps from 0 to
+  ``2 pi f Y0`` at t = 0, the absorber dampers pass that jump to the floor as a force step,
+  and the chain's stiff upper modes (hundreds of Hz) ring for a few milliseconds: a start-up
+  spike of acceleration that belongs to the idealised start, not to the floor;
+- a smooth start, ``y0 = Y0 e(t) sin(2 pi f t)`` with the raised-cosine envelope
+  ``e = (1 - cos(pi t / T)) / 2`` over ``T = ramp_periods / f`` (then 1): no jump of
+  displacement, velocity or acceleration.
+
+Output times (:func:`output_times`) resolve every mode of the chain while it lives, not only
+the excitation, so that peaks read from a record are converged.
 """
 
 from __future__ import annotations
@@ -14,13 +27,20 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from .floor import Floor
-from .model import chain_matrices
+from .model import chain_matrices, state_matrix
+
+#: a mode counts as alive until its amplitude has decayed by this factor (output_times)
+MODE_DECAY = 1e-6
 
 
 @dataclass(frozen=True)
 class TimeResponse:
     """Time histories: ``t`` [s] (nt,), base ``y0`` [m] (nt,), and per mass (nt, n):
-    displacement ``y`` [m], velocity ``v`` [m/s], acceleration ``a`` [m/s^2]."""
+    displacement ``y`` [m], velocity ``v`` [m/s], acceleration ``a`` [m/s^2].
+
+    ``a0`` [m/s^2] (nt,) is the base acceleration (None in records made before it was kept:
+    then ``-(2 pi f)^2 y0``), ``ramp_periods`` the length of the smooth start in excitation
+    periods (0: the motion starts as a sine from rest)."""
 
     t: np.ndarray
     y0: np.ndarray
@@ -29,13 +49,101 @@ class TimeResponse:
     a: np.ndarray
     f: float
     Y0: float
+    a0: np.ndarray | None = None
+    ramp_periods: float = 0.0
 
 
-def output_times(floor: Floor, f, Y0, t_end, points_per_period: int) -> np.ndarray:
+def check_ramp(ramp_periods) -> float:
+    """``ramp_periods`` as a float: 0 (sine start) or a whole or half number of periods >= 1.
+
+    The ramp ends where ``sin(2 pi f t)`` is zero only for whole or half periods; there the
+    envelope's curvature step meets a zero of the sine, so the base acceleration stays
+    continuous."""
+    try:
+        r = float(ramp_periods)
+    except (TypeError, ValueError):
+        r = float("nan")
+    if not (np.isfinite(r) and (r == 0 or (r >= 1 and (2 * r).is_integer()))):
+        raise ValueError(
+            f"ramp_periods = {ramp_periods!r}: expected 0 (sine from rest) or a whole or half "
+            "number of excitation periods >= 1"
+        )
+    return r
+
+
+def base_motion(t, f: float, Y0: float, ramp_periods: float = 0.0):
+    """Base displacement [m], velocity [m/s] and acceleration [m/s^2] at times ``t`` [s].
+
+    ``y0 = Y0 e(t) sin(2 pi f t)`` with ``e = (1 - cos(pi t / T)) / 2`` for ``t < T`` and
+    ``e = 1`` after, ``T = ramp_periods / f``; ``ramp_periods = 0`` is the sine from rest
+    (``e = 1``).
+
+    Examples
+    --------
+    >>> y0, v0, a0 = base_motion([0.0], 20.0, 1e-3)
+    >>> round(float(v0[0]), 6)  # the velocity jump of the sine start: 2 pi f Y0
+    0.125664
+    >>> float(base_motion([0.0], 20.0, 1e-3, ramp_periods=3)[1][0])
+    0.0
+    """
+    t = np.asarray(t, dtype=float)
+    w = 2 * np.pi * f
+    s, c = np.sin(w * t), np.cos(w * t)
+    r = check_ramp(ramp_periods)
+    if r == 0:
+        return Y0 * s, Y0 * w * c, -Y0 * w**2 * s
+    a = np.pi * f / r  # pi / T
+    on = t < r / f
+    e = np.where(on, 0.5 * (1 - np.cos(a * t)), 1.0)
+    de = np.where(on, 0.5 * a * np.sin(a * t), 0.0)
+    dde = np.where(on, 0.5 * a**2 * np.cos(a * t), 0.0)
+    y = Y0 * e * s
+    v = Y0 * (de * s + e * w * c)
+    acc = Y0 * (dde * s + 2 * de * w * c - e * w**2 * s)
+    return y, v, acc
+
+
+def _segments(floor: Floor, f: float, t_end: float) -> list[tuple[float, float]]:
+    """``[(until, rate), ...]``: the highest frequency [Hz] alive up to each time [s].
+
+    Mode k (eigenvalue lambda_k of the first-order system) counts with the frequency
+    ``|lambda_k| / 2 pi`` (its natural frequency; an overdamped mode's decay rate) until
+    ``exp(-sigma_k t)`` has fallen to :data:`MODE_DECAY`; the excitation ``f`` always counts.
+    """
+    lam = np.linalg.eigvals(state_matrix(floor))
+    freq = np.abs(lam) / (2 * np.pi)
+    sigma = -lam.real
+    life = np.full(lam.shape, np.inf)
+    life[sigma > 0] = np.log(1 / MODE_DECAY) / sigma[sigma > 0]
+    ends = sorted({min(float(x), t_end) for x in life} | {t_end})
+    out = []
+    for end in ends:
+        if end <= 0:
+            continue
+        alive = life >= end
+        out.append((end, max(f, float(np.max(freq[alive], initial=0.0)))))
+    return out
+
+
+def output_times(
+    floor: Floor, f, Y0, t_end, points_per_period: int, resolve_modes: bool = True
+) -> np.ndarray:
     """Check the arguments of a from-rest run and return its output times [s].
 
     One design, ``f`` [Hz] and ``Y0`` [m] positive and finite; ``t_end`` [s] defaults to 2 s or
-    20 periods, whichever is longer; ``points_per_period`` samples per excitation period.
+    20 periods, whichever is longer. The grid is uniform piece by piece: ``points_per_period``
+    samples per period of the highest frequency present, which is the excitation's or that of
+    the fastest mode of the chain still alive (see :data:`MODE_DECAY`), so the start-up
+    transient of the stiff upper modes is sampled as finely as its own period asks and the
+    steady part at the excitation's rate. ``resolve_modes=False`` gives the old uniform grid
+    at the excitation's rate only (it misses the start-up spike; kept to show that).
+
+    Examples
+    --------
+    >>> import floorlib as fl
+    >>> t = output_times(fl.chain([100.0], [4e5], [400.0]), 5.0, 1e-3, 1.0, 40)
+    >>> float(t[0]), float(t[-1]), bool(np.all(np.diff(t) > 0))
+    (0.0, 1.0, True)
     """
     if floor.shape != ():
         raise ValueError(f"floor: need one design, got a grid of shape {floor.shape}")
@@ -45,7 +153,17 @@ def output_times(floor: Floor, f, Y0, t_end, points_per_period: int) -> np.ndarr
     t_end = max(2.0, 20.0 / f) if t_end is None else float(t_end)
     if not t_end > 0:
         raise ValueError(f"t_end: {t_end!r} must be a positive duration in s")
-    return np.linspace(0.0, t_end, int(np.ceil(t_end * f * points_per_period)) + 1)
+    ppp = int(points_per_period)
+    if ppp < 4:
+        raise ValueError(f"points_per_period = {points_per_period!r}: expected an integer >= 4")
+    if not resolve_modes:
+        return np.linspace(0.0, t_end, int(np.ceil(t_end * f * ppp)) + 1)
+    pieces, start = [np.zeros(1)], 0.0
+    for end, rate in _segments(floor, float(f), t_end):
+        n = max(1, int(np.ceil((end - start) * rate * ppp)))
+        pieces.append(np.linspace(start, end, n + 1)[1:])
+        start = end
+    return np.concatenate(pieces)
 
 
 def simulate(
@@ -56,8 +174,10 @@ def simulate(
     points_per_period: int = 40,
     rtol: float = 1e-9,
     method: str = "DOP853",
+    ramp_periods: float = 0.0,
+    resolve_modes: bool = True,
 ) -> TimeResponse:
-    """Integrate the chain from rest under base motion ``y0 = Y0 sin(2 pi f t)``.
+    """Integrate the chain from rest under base motion ``y0 = Y0 e(t) sin(2 pi f t)``.
 
     Parameters
     ----------
@@ -70,20 +190,30 @@ def simulate(
     t_end : float, optional
         Duration [s]; default 2 s or 20 periods, whichever is longer.
     points_per_period : int
-        Output samples per excitation period.
+        Output samples per period of the highest frequency present (see :func:`output_times`).
+    rtol : float
+        Relative tolerance of ``solve_ivp``.
+    method : str
+        Integrator of ``solve_ivp``.
+    ramp_periods : float
+        Smooth start over this many excitation periods (see :func:`base_motion`); 0: the
+        paper's sine from rest.
+    resolve_modes : bool
+        Sample the upper modes while they live (default); False: the excitation's rate only.
+
+    Returns
+    -------
+    TimeResponse
     """
-    t_eval = output_times(floor, f, Y0, t_end, points_per_period)
+    ramp = check_ramp(ramp_periods)
+    t_eval = output_times(floor, f, Y0, t_end, points_per_period, resolve_modes)
     t_end = t_eval[-1]
     M, B, C, b0, c0 = chain_matrices(floor)
     n = floor.n
     minv = 1.0 / floor.masses
-    w = 2 * np.pi * f
-
-    def base(t):
-        return Y0 * np.sin(w * t), Y0 * w * np.cos(w * t)
 
     def accel(t, q, v):
-        y0, v0 = base(t)
+        y0, v0, _ = base_motion(t, f, Y0, ramp)
         force = -(B @ v) - (C @ q) + np.multiply.outer(b0, v0) + np.multiply.outer(c0, y0)
         return minv[:, None] * force if force.ndim == 2 else minv * force
 
@@ -91,7 +221,7 @@ def simulate(
         q, v = x[:n], x[n:]
         return np.concatenate([v, accel(t, q, v)])
 
-    w_max = np.sqrt(np.max(np.linalg.eigvalsh(C * np.sqrt(minv)[:, None] * np.sqrt(minv)[None, :])))
+    w_max = np.max(np.abs(np.linalg.eigvals(state_matrix(floor))))
     sol = solve_ivp(
         rhs,
         (0.0, t_end),
@@ -106,7 +236,8 @@ def simulate(
         raise RuntimeError(f"simulate: integration failed at f = {f} Hz: {sol.message}")
     q, v = sol.y[:n], sol.y[n:]
     a = accel(sol.t, q, v)
-    return TimeResponse(sol.t, base(sol.t)[0], q.T, v.T, a.T, float(f), float(Y0))
+    y0, _, a0 = base_motion(sol.t, f, Y0, ramp)
+    return TimeResponse(sol.t, y0, q.T, v.T, a.T, float(f), float(Y0), a0, ramp)
 
 
 def steady_amplitude(t, x, f, periods: int = 5) -> np.ndarray:

@@ -1,15 +1,20 @@
 """Exact response of a linear chain from rest to harmonic base motion (modal superposition).
 
-The chain ``M q'' + B q' + C q = b0 y0' + c0 y0`` under ``y0 = Y0 sin(w t)`` is linear, so its
-motion from rest is the steady state plus a free vibration that cancels it at t = 0:
+The chain ``M q'' + B q' + C q = b0 y0' + c0 y0`` is linear, so its motion from rest under a
+base motion that is a sum of sines, ``y0 = sum_k A_k sin(w_k t)``, is the sum of their steady
+states plus a free vibration that matches the initial state:
 
-    x(t) = x_p(t) + V exp(L t) V^-1 (x(0) - x_p(0)),      x = (q, q'),
+    x(t) = x_p(t) + V exp(L (t - t_s)) V^-1 (x(t_s) - x_p(t_s)),      x = (q, q'),
 
-with ``x_p = Im(Y0 (H, j w H) e^{j w t})`` from :func:`floorlib.transmissibility` and
-``A = V L V^-1`` the eigen-decomposition of the first-order system matrix. No time stepping:
-the cost is one eigen-decomposition and a matrix product per output time, so a sweep over many
-excitation frequencies is cheap. It is an independent check of :func:`floorlib.simulate`
-(numerical integration, as the paper did with Mathcad's Odesolve).
+with ``x_p = sum_k Im(A_k (H_k, j w_k H_k) e^{j w_k t})``, ``H_k`` from
+:func:`floorlib.transmissibility`, and ``A = V L V^-1`` the eigen-decomposition of the
+first-order system matrix. The sine start ``y0 = Y0 sin(w t)`` is one piece with ``t_s = 0``,
+``x(0) = 0``. The smooth start (:func:`floorlib.timedomain.base_motion`) is two pieces: during
+the raised-cosine ramp ``Y0 (1 - cos a t) sin(w t) / 2`` is three sines (``w`` and ``w +/- a``,
+``a = pi f / ramp_periods``), after it the plain sine, the second piece starting from the state
+the first one reached. No time stepping: the cost is one eigen-decomposition and a matrix
+product per output time. It is an independent check of :func:`floorlib.simulate` (numerical
+integration, as the paper did with Mathcad's Odesolve).
 """
 
 from __future__ import annotations
@@ -19,7 +24,30 @@ import numpy as np
 from .floor import Floor
 from .model import state_matrix
 from .response import transmissibility
-from .timedomain import TimeResponse, output_times
+from .timedomain import TimeResponse, base_motion, check_ramp, output_times
+
+
+def _pieces(f: float, Y0: float, ramp: float):
+    """``[(t_start, t_stop, [(A_k, f_k), ...]), ...]``: the base motion as sums of sines."""
+    if ramp == 0:
+        return [(0.0, np.inf, [(Y0, f)])]
+    T = ramp / f
+    fa = 0.5 / T  # the envelope's cos(pi t / T) is a frequency of 1 / (2 T)
+    ramp_sines = [(0.5 * Y0, f), (-0.25 * Y0, f + fa), (-0.25 * Y0, f - fa)]
+    return [(0.0, T, ramp_sines), (T, np.inf, [(Y0, f)])]
+
+
+def _particular(floor: Floor, sines, t: np.ndarray, n: int):
+    """Steady state (q, q') and its derivative of a sum of sines, shapes (nt, 2n)."""
+    x = np.zeros((t.size, 2 * n))
+    dx = np.zeros((t.size, 2 * n))
+    for amp, fk in sines:
+        wk = 2 * np.pi * fk
+        H = transmissibility(floor, [fk])[0]  # (n,) complex Y_i / Y0
+        z = amp * np.exp(1j * wk * t)[:, None] * np.concatenate([H, 1j * wk * H])[None, :]
+        x += np.imag(z)
+        dx += np.imag(1j * wk * z)
+    return x, dx
 
 
 def exact_response(
@@ -28,8 +56,11 @@ def exact_response(
     Y0: float = 1e-3,
     t_end: float | None = None,
     points_per_period: int = 40,
+    ramp_periods: float = 0.0,
+    resolve_modes: bool = True,
+    t=None,
 ) -> TimeResponse:
-    """Motion of every mass from rest under ``y0 = Y0 sin(2 pi f t)``, in closed form.
+    """Motion of every mass from rest under ``y0 = Y0 e(t) sin(2 pi f t)``, in closed form.
 
     Parameters
     ----------
@@ -42,27 +73,55 @@ def exact_response(
     t_end : float, optional
         Duration [s]; default as :func:`floorlib.simulate`: 2 s or 20 periods, whichever is longer.
     points_per_period : int
-        Output samples per excitation period.
+        Output samples per period of the highest frequency present
+        (:func:`floorlib.timedomain.output_times`).
+    ramp_periods : float
+        Smooth start over this many excitation periods (raised cosine, >= 1); 0: the
+        paper's sine from rest.
+    resolve_modes : bool
+        Sample the chain's upper modes while they live (default); False: 40-per-period-style
+        sampling at the excitation's rate only, which misses the start-up spike.
+    t : array_like, optional
+        Output times [s], increasing from 0, instead of the grid of ``output_times``.
 
     Returns
     -------
     TimeResponse
-        ``t`` [s], ``y0`` [m], and per mass ``y`` [m], ``v`` [m/s], ``a`` [m/s^2].
+        ``t`` [s], ``y0`` [m], ``a0`` [m/s^2], and per mass ``y`` [m], ``v`` [m/s],
+        ``a`` [m/s^2].
+
+    Examples
+    --------
+    >>> import floorlib as fl
+    >>> r = exact_response(fl.chain([100.0], [4e5], [400.0]), 5.0, t_end=1.0)
+    >>> float(abs(r.y[0, 0])), float(abs(r.v[0, 0]))  # from rest
+    (0.0, 0.0)
     """
-    t = output_times(floor, f, Y0, t_end, points_per_period)
-    A = state_matrix(floor)
+    ramp = check_ramp(ramp_periods)
+    if t is None:
+        t = output_times(floor, f, Y0, t_end, points_per_period, resolve_modes)
+    else:
+        output_times(floor, f, Y0, 1.0, 4)  # the checks of floor, f and Y0
+        t = np.asarray(t, dtype=float)
+        if t.ndim != 1 or t.size < 2 or t[0] < 0 or np.any(np.diff(t) <= 0):
+            raise ValueError("t: expected increasing output times >= 0 s")
     n = floor.n
-    w = 2 * np.pi * f
-    H = transmissibility(floor, [f])[0]  # (n,) complex Y_i / Y0
-    phasor = Y0 * np.exp(1j * w * t)[:, None]  # (nt, 1)
-    yp, vp, ap = (np.imag(phasor * H * (1j * w) ** p) for p in (0, 1, 2))
-    x0 = -np.concatenate([yp[0], vp[0]])  # free vibration cancels the steady state at t = 0
-    lam, V = np.linalg.eig(A)
-    c = np.linalg.solve(V, x0)
-    modal = np.exp(np.outer(t, lam)) * c  # (nt, 2n)
-    xh = np.real(modal @ V.T)
-    dxh = np.real((modal * lam) @ V.T)
-    y = yp + xh[:, :n]
-    v = vp + xh[:, n:]
-    a = ap + dxh[:, n:]
-    return TimeResponse(t, Y0 * np.sin(w * t), y, v, a, float(f), float(Y0))
+    lam, V = np.linalg.eig(state_matrix(floor))
+    x = np.zeros((t.size, 2 * n))
+    dx = np.zeros((t.size, 2 * n))
+    state = np.zeros(2 * n)  # at rest at t = 0
+    for t0, t1, sines in _pieces(float(f), float(Y0), ramp):
+        xp0, _ = _particular(floor, sines, np.array([t0]), n)
+        c = np.linalg.solve(V, state - xp0[0])
+        inside = (t >= t0) & (t < t1) if np.isfinite(t1) else t >= t0
+        if inside.any():
+            tt = t[inside]
+            xp, dxp = _particular(floor, sines, tt, n)
+            modal = np.exp(np.outer(tt - t0, lam)) * c
+            x[inside] = xp + np.real(modal @ V.T)
+            dx[inside] = dxp + np.real((modal * lam) @ V.T)
+        if np.isfinite(t1):  # the state at the end of this piece starts the next one
+            xp1, _ = _particular(floor, sines, np.array([t1]), n)
+            state = xp1[0] + np.real(V @ (np.exp(lam * (t1 - t0)) * c))
+    y0, _, a0 = base_motion(t, f, Y0, ramp)
+    return TimeResponse(t, y0, x[:, :n], x[:, n:], dx[:, n:], float(f), float(Y0), a0, ramp)
