@@ -1,5 +1,12 @@
 """Design search: the admissible range of one design variable.
 
+Two kinds of criterion. *Resonance avoidance* (:func:`admissible_range`): the first
+resonance stays out of forbidden frequency bands. *Isolation* (:func:`limit_range`): a
+worst-case response measure over all operating conditions stays at or below a limit, e.g.
+the floor must not amplify the dangerous tones, ``max |Y_p/Y_0| <= 1`` at 7.5 Hz and 38 Hz
+for every load and rubber temperature (:func:`floor_gain_fn`), or the ISO 2631-1 weighted
+acceleration of the floor surface must not exceed the base's (:func:`floor_band_ratio_fn`).
+
 The question of the paper's discussion: which absorber installation densities
 ``Era`` keep the floor's first resonance away from frequencies that are
 "dangerous" for passengers (7.5 Hz, 38 Hz, and the 20-50 Hz band of leg
@@ -30,6 +37,11 @@ __all__ = [
     "admissible_range",
     "floor_resonance_fn",
     "rigid_floor_density",
+    "LimitRange",
+    "limit_range",
+    "floor_gain_fn",
+    "floor_band_ratio_fn",
+    "isolation_density",
 ]
 
 #: single frequencies the paper calls dangerous for passengers [Hz] (section 6, refs. [4-8, 12, 13])
@@ -354,3 +366,276 @@ def rigid_floor_density(f, cra, mass_per_area):
     return (
         (2 * np.pi * np.asarray(f, dtype=float)) ** 2 * np.asarray(mass_per_area) / np.asarray(cra)
     )
+
+
+@dataclass(frozen=True)
+class LimitRange:
+    """Result of :func:`limit_range`.
+
+    Attributes
+    ----------
+    intervals : tuple of (float, float)
+        Sub-intervals of ``[x_min, x_max]`` where the worst case is at or below ``limit``.
+    x : numpy.ndarray
+        The scan grid.
+    worst : numpy.ndarray
+        Worst case (largest value over all conditions) at each grid value.
+    limit : float
+        The limit.
+    best_x, best_worst : float
+        The design value with the smallest worst case (refined between grid values) and that
+        worst case: how far the best design falls short when ``intervals`` is empty.
+    """
+
+    intervals: tuple[tuple[float, float], ...]
+    x: np.ndarray
+    worst: np.ndarray
+    limit: float
+    best_x: float
+    best_worst: float
+
+    @property
+    def empty(self) -> bool:
+        """True when no design value meets the limit."""
+        return len(self.intervals) == 0
+
+    @property
+    def width(self) -> float:
+        """Total length of the admissible intervals (design-variable units)."""
+        return float(sum(hi - lo for lo, hi in self.intervals))
+
+    def overlap(self, lo: float, hi: float) -> float:
+        """Fraction of ``[lo, hi]`` (``lo < hi``) that meets the limit, 0 to 1."""
+        return AdmissibleRange.overlap(self, lo, hi)
+
+    def describe(self, fmt: str = ".2f", unit: str = "") -> str:
+        """The intervals as text, e.g. ``"6.02-12.31"``, or ``"none"``."""
+        return AdmissibleRange.describe(self, fmt, unit)
+
+
+def limit_range(
+    metric_fn: Callable[[np.ndarray], np.ndarray],
+    x_min: float,
+    x_max: float,
+    limit: float = 1.0,
+    n_grid: int = 201,
+    xtol: float = 1e-3,
+) -> LimitRange:
+    """Design values whose worst case over every condition is at or below ``limit``.
+
+    Parameters
+    ----------
+    metric_fn : callable
+        ``metric_fn(x) -> values``: for design values ``x`` of shape ``(k,)`` a measure under
+        every condition, shape ``(k, ...)``; the worst case is the largest over the
+        conditions. The conditions are samples: choose them dense enough (refine and compare).
+    x_min, x_max : float
+        Search range, ``x_min < x_max``.
+    limit : float
+        The largest admissible worst case.
+    n_grid : int
+        Scan points (>= 3); pockets narrower than the grid step can be missed.
+    xtol : float
+        Bisection tolerance on each interval end, and tolerance of the best design value.
+
+    Returns
+    -------
+    LimitRange
+
+    Examples
+    --------
+    One mass of 100 kg on an undamped spring ``1e5 x`` N/m: ``|Y/Y0| = 1 / |1 - (f/fn)^2|``
+    is at or below 1 at 7.5 Hz when ``fn <= 7.5 / sqrt(2)``, i.e. ``x <= 1.110``.
+
+    >>> import numpy as np
+    >>> fn = lambda x: np.sqrt(1e5 * x / 100.0) / (2 * np.pi)
+    >>> gain = lambda x: 1 / np.abs(1 - (7.5 / fn(x)) ** 2)
+    >>> r = limit_range(gain, 0.2, 3.0, 1.0, xtol=1e-6)
+    >>> [round(v, 3) for v in r.intervals[0]]
+    [0.2, 1.11]
+    """
+    from scipy.optimize import minimize_scalar
+
+    x_min, x_max = float(x_min), float(x_max)
+    if not (np.isfinite(x_min) and np.isfinite(x_max) and x_min < x_max):
+        raise ValueError(f"x_min, x_max: got {x_min!r}, {x_max!r}, expected finite x_min < x_max")
+    if int(n_grid) < 3:
+        raise ValueError(f"n_grid: got {n_grid!r}, expected an integer >= 3")
+    if not (np.isfinite(xtol) and xtol > 0):
+        raise ValueError(f"xtol: got {xtol!r}, expected a positive tolerance")
+    if not np.isfinite(limit):
+        raise ValueError(f"limit: got {limit!r}, expected a finite number")
+
+    def worst_of(x):
+        x = np.atleast_1d(np.asarray(x, dtype=float))
+        v = np.asarray(metric_fn(x), dtype=float)
+        if v.shape[:1] != x.shape:
+            raise ValueError(
+                f"metric_fn: returned shape {v.shape}, expected ({x.size}, ...) "
+                "(first axis over the design values)"
+            )
+        v = v.reshape(x.size, -1)
+        return np.where(np.isnan(v).any(axis=1), np.inf, np.max(v, axis=1))
+
+    x = np.linspace(x_min, x_max, int(n_grid))
+    worst = worst_of(x)
+    ok = worst <= limit
+    change = np.flatnonzero(ok[:-1] != ok[1:])
+    a, b = x[change].copy(), x[change + 1].copy()
+    state_a = ok[change]
+    while change.size and np.max(b - a) > xtol:
+        mid = 0.5 * (a + b)
+        same = (worst_of(mid) <= limit) == state_a
+        a, b = np.where(same, mid, a), np.where(same, b, mid)
+    edges = 0.5 * (a + b)
+    intervals, start = [], (x_min if ok[0] else None)
+    for edge, was_ok in zip(edges, state_a, strict=True):
+        if was_ok:
+            intervals.append((start, float(edge)))
+            start = None
+        else:
+            start = float(edge)
+    if start is not None:
+        intervals.append((start, x_max))
+    i = int(np.argmin(worst))
+    lo, hi = x[max(i - 1, 0)], x[min(i + 1, x.size - 1)]
+    best = minimize_scalar(
+        lambda v: float(worst_of(v)[0]), bounds=(lo, hi), method="bounded", options={"xatol": xtol}
+    )
+    best_x, best_worst = (float(best.x), float(best.fun))
+    if worst[i] < best_worst:  # the grid point is better (a kink at the bracket's end)
+        best_x, best_worst = float(x[i]), float(worst[i])
+    return LimitRange(tuple(intervals), x, worst, float(limit), best_x, best_worst)
+
+
+def _grid_floor(variant, preset, loads, scale, overrides, era):
+    from .floor import paper_floor
+
+    base = paper_floor(variant=variant, preset=preset, **overrides)
+    cra = np.asarray(base.params["Cra"], dtype=float)
+    if cra.ndim:
+        raise ValueError("Cra: expected one absorber stiffness (a scalar), not an array")
+    era = np.asarray(era, dtype=float)
+    return paper_floor(
+        variant=variant,
+        preset=preset,
+        **{
+            **overrides,
+            "Era": era[:, None, None],
+            "mp": loads[None, :, None],
+            "Cra": float(cra) * scale[None, None, :],
+        },
+    )
+
+
+def _conditions(mp, cra_scale):
+    loads = np.atleast_1d(np.asarray(mp, dtype=float))
+    scale = np.atleast_1d(np.asarray(cra_scale, dtype=float))
+    for name, arr in (("mp", loads), ("cra_scale", scale)):
+        if arr.ndim != 1 or not np.all(np.isfinite(arr)) or np.any(arr <= 0):
+            raise ValueError(f"{name}: got {arr!r}, expected a 1-D array of positive values")
+    return loads, scale
+
+
+def floor_gain_fn(
+    variant: int = 2,
+    mp=(100.0, 450.0),
+    cra_scale=(1.0,),
+    tones=DANGEROUS_TONES,
+    preset: str = "as_printed",
+    **overrides,
+) -> Callable[[np.ndarray], np.ndarray]:
+    """``Era -> |Y_p/Y_0|`` of the floor surface at each tone, every load and rubber stiffness.
+
+    Parameters
+    ----------
+    variant : {1, 2}
+        The paper's floor variant.
+    mp : array_like
+        Specific loads [kg/m^2] (the conditions; a fine grid over the load range).
+    cra_scale : array_like
+        Factors on the absorber stiffness ``Cra`` (rubber over temperature).
+    tones : sequence of float
+        Frequencies [Hz] at which the floor must not amplify.
+    preset : str
+        ``"as_printed"`` or ``"bench_corrected"``.
+    **overrides
+        Further parameters of :func:`floorlib.paper_floor`.
+
+    Returns
+    -------
+    callable
+        ``f(Era)``, ``Era`` [1/m^2] of shape ``(k,)`` -> ``|Y_p/Y_0|`` [-] of shape
+        ``(k, len(mp), len(cra_scale), len(tones))``; use with :func:`limit_range`, limit 1.
+    """
+    from .response import transmissibility
+
+    loads, scale = _conditions(mp, cra_scale)
+    f = np.asarray(tones, dtype=float)
+
+    def fn(era):
+        floor = _grid_floor(variant, preset, loads, scale, overrides, era)
+        return np.abs(transmissibility(floor, f, output="surface"))
+
+    return fn
+
+
+def floor_band_ratio_fn(
+    variant: int = 2,
+    mp=(100.0, 450.0),
+    cra_scale=(1.0,),
+    centres=None,
+    band_rms=None,
+    preset: str = "as_printed",
+    **overrides,
+) -> Callable[[np.ndarray], np.ndarray]:
+    """``Era ->`` ISO 2631-1 Wk-weighted r.m.s. acceleration, floor surface over car base.
+
+    The base spectrum is ``band_rms`` [m/s^2] in the one-third-octave bands ``centres`` [Hz]
+    (default: 1-80 Hz, equal in every band), flat within each band
+    (:func:`floorlib.comfort.weighted_band_rms`); the ratio does not depend on the overall level.
+
+    Returns
+    -------
+    callable
+        ``f(Era)`` -> ratio [-] of shape ``(k, len(mp), len(cra_scale))``; above 1 the floor
+        amplifies what ISO 2631-1 counts.
+    """
+    from .comfort import band_frequencies, third_octave_centres, weighted_band_rms
+    from .response import transmissibility
+
+    loads, scale = _conditions(mp, cra_scale)
+    fb = third_octave_centres(1.0, 80.0) if centres is None else np.asarray(centres, dtype=float)
+    a = np.ones(fb.size) if band_rms is None else np.asarray(band_rms, dtype=float)
+    sub = band_frequencies(fb)
+    base = weighted_band_rms(a, fb)
+
+    def fn(era):
+        floor = _grid_floor(variant, preset, loads, scale, overrides, era)
+        T = transmissibility(floor, sub.ravel(), output="surface").reshape(floor.shape + sub.shape)
+        return weighted_band_rms(a, fb, gain=T) / base
+
+    return fn
+
+
+def isolation_density(f, cra, mass_per_area):
+    """Largest absorber density at which a rigid one-mass floor still isolates at ``f`` [1/m^2].
+
+    A base-excited mass isolates (``|Y/Y_0| <= 1``) above ``sqrt(2)`` times its natural
+    frequency, whatever the damping; so ``E_ra <= (2 pi f / sqrt(2))^2 m / Cra``.
+
+    Parameters
+    ----------
+    f : array_like
+        Tone [Hz].
+    cra : array_like
+        Stiffness of one absorber [N/m].
+    mass_per_area : array_like
+        Total moving mass per floor area [kg/m^2] (the lightest load is the binding one).
+
+    Examples
+    --------
+    >>> round(float(isolation_density(7.5, 4.8e4, 133.0)), 3)
+    3.077
+    """
+    return rigid_floor_density(np.asarray(f, dtype=float) / np.sqrt(2), cra, mass_per_area)

@@ -157,3 +157,91 @@ def test_bad_input():
         design.floor_resonance_fn(2, mp=[-100.0, 450.0])
     with pytest.raises(ValueError, match="variant"):
         design.floor_resonance_fn(3)
+
+
+# --- the isolation criterion -------------------------------------------------------------------
+
+
+def sdof_gain(x, f, m, zeta):
+    """Closed-form |Y/Y0| of one damped mass on the absorbers C x: base excitation."""
+    k = C * np.asarray(x, dtype=float)[:, None]
+    b = 2 * zeta * np.sqrt(k * m[None, :])
+    w = 2 * np.pi * f
+    return np.sqrt((k**2 + (w * b) ** 2) / ((k - w**2 * m[None, :]) ** 2 + (w * b) ** 2))
+
+
+@pytest.mark.parametrize("zeta", [0.05, 0.3])
+def test_limit_range_one_mass_isolation_closed_form(zeta):
+    """|Y/Y0| <= 1 at 7.5 Hz for every load iff the lightest floor's natural frequency is at
+    most 7.5 / sqrt(2), whatever the damping: x <= density(7.5 / sqrt(2), m_min)."""
+    r = design.limit_range(lambda x: sdof_gain(x, 7.5, LOADS, zeta), 0.5, 40.0, 1.0, xtol=1e-7)
+    assert len(r.intervals) == 1
+    assert r.intervals[0][0] == 0.5
+    assert r.intervals[0][1] == pytest.approx(density(7.5 / np.sqrt(2), LOADS[0]), abs=1e-6)
+    assert r.intervals[0][1] == pytest.approx(
+        float(design.isolation_density(7.5, C, LOADS[0])), abs=1e-6
+    )
+
+
+def test_limit_range_reports_how_far_the_best_falls_short():
+    """A limit no design meets: the interval list is empty and the best design is the minimum
+    of the worst case, here the closed form min over x of max((x - 3)^2 + 2, 2.5)."""
+    r = design.limit_range(
+        lambda x: np.stack([(x - 3.0) ** 2 + 2.0, np.full_like(x, 2.5)], 1),
+        0.0,
+        10.0,
+        1.0,
+        n_grid=41,
+        xtol=1e-8,
+    )
+    assert r.empty and r.describe() == "none"
+    assert r.best_worst == pytest.approx(2.5)
+    r = design.limit_range(lambda x: (x - 3.3) ** 2 + 2.0, 0.0, 10.0, 1.0, n_grid=41, xtol=1e-8)
+    assert r.best_x == pytest.approx(3.3, abs=1e-6) and r.best_worst == pytest.approx(2.0)
+
+
+@pytest.mark.parametrize("preset", ["as_printed", "bench_corrected"])
+def test_paper_floor_isolation_against_brute_force_and_one_mass(preset):
+    """The bisected interval end against a brute-force scan of Era with a dense solve, and
+    against the rigid one-mass estimate (the series membrane lowers f1 a little, so the chain
+    isolates up to a slightly higher density than the one-mass floor)."""
+    loads = np.linspace(100.0, 450.0, 8)
+    fn = design.floor_gain_fn(2, mp=loads, tones=(7.5,), preset=preset)
+    r = design.limit_range(fn, 0.2, 20.0, 1.0, n_grid=81, xtol=1e-5)
+    assert len(r.intervals) == 1 and r.intervals[0][0] == 0.2
+    end = r.intervals[0][1]
+    # brute force: every Era on a fine grid, worst gain by a dense solve at every load
+    era = np.linspace(0.2, 20.0, 4001)
+    worst = np.array(
+        [
+            np.max(
+                np.abs(
+                    fl.transmissibility_dense(
+                        fl.paper_floor(2, preset=preset, Era=e, mp=loads), [7.5]
+                    )[..., 0, -1]
+                )
+            )
+            for e in era
+        ]
+    )
+    brute_end = era[np.flatnonzero(worst <= 1.0)[-1]]
+    assert end == pytest.approx(brute_end, abs=era[1] - era[0])
+    floor = fl.paper_floor(2, preset=preset)
+    layers = floor.masses[:-1].sum() / floor.params["S"]
+    rigid = float(design.isolation_density(7.5, floor.params["Cra"], layers + loads[0]))
+    assert rigid <= end <= 1.05 * rigid
+
+
+def test_floor_band_ratio_is_one_for_a_rigid_floor():
+    """Absorbers far stiffer than the band's frequencies: the floor follows the base, ratio 1."""
+    fn = design.floor_band_ratio_fn(2, mp=[150.0], centres=[1.0, 1.25, 1.6], Cra=4.8e9)
+    assert fn(np.array([4.0]))[0, 0, 0] == pytest.approx(1.0, abs=1e-3)
+
+
+def test_isolation_bad_input():
+    with pytest.raises(ValueError, match="x_min"):
+        design.limit_range(lambda x: x[:, None], 3.0, 1.0)
+    with pytest.raises(ValueError, match="metric_fn"):
+        design.limit_range(lambda x: x[:2], 0.0, 1.0)
+    with pytest.raises(ValueError, match="mp"):
+        design.floor_gain_fn(mp=[-1.0])
