@@ -17,6 +17,7 @@ import papermill as pm
 import pytest
 import yaml
 from notebook_runner import execute
+from peak_reference import dense_peaks
 
 import floorlib as fl
 
@@ -120,6 +121,8 @@ def time_other(tmp_path_factory):
         mp=300.0,
         frequencies=[3.0, 30.0],
         sweep=[1.0, 100.0, 40],
+        ramp_periods=2.0,
+        fig7_frequency=30.0,
     )
 
 
@@ -130,14 +133,18 @@ def dense_reduction(f, **kw):
 def test_time_response_reductions(time_default):
     g = time_default
     assert g["max_deviation_methods"] < 1e-6  # integration and closed form agree
+    assert g["max_deviation_methods_acc"] < 1e-5
     assert g["f_iso"] == pytest.approx(g["f_iso_sdof"], rel=0.01)  # sqrt(2) f1 rule
     for f in (2, 5, 8, 20, 38):
         steady = g[f"red_steady_{f}"]
         # residual transient exp(-zeta wn t) at the start of the fit window is below 0.5 %
         assert steady == pytest.approx(dense_reduction(float(f), variant=2), rel=5e-3)
+        assert g[f"red_steady_acc_{f}"] == pytest.approx(steady, rel=1e-3)  # A0/Ap = Y0/Yp
         assert (steady < 1) == (f < g["f_iso"])  # amplifies below, isolates above
-        # the peak over the record contains the steady state: it is reduced no more
+        # the peak over the record contains the steady state: it is reduced no more, either start
         assert g[f"red_peak_disp_{f}"] <= steady * (1 + 1e-3)
+        assert g[f"red_peak_disp_smooth_{f}"] <= steady * (1 + 1e-3)
+        assert g[f"red_peak_acc_smooth_{f}"] <= g[f"red_steady_acc_{f}"] * (1 + 1e-3)
     # steady reductions of displacement and acceleration are one number, so the paper's two
     # disjoint ranges can never hold together in the steady state
     assert g["steady_both_n"] == 0
@@ -145,17 +152,42 @@ def test_time_response_reductions(time_default):
     assert g["max_amplification"] == pytest.approx(g["peak"], rel=1e-3)
 
 
+def test_time_response_start_up_spike(time_default):
+    """The sine start's velocity jump: at t = 0+ only the absorber damper pushes the beams,
+    a = beta_2 w Y0 / m_beams (eq. 1, 2 from the raw parameters); the beams' peak includes it."""
+    g = time_default
+    m_beams = P["rho_w"] * P["F"] * P["S"] / P["sp"]
+    jump = P["bra"] * P["Era"] * P["S"] * 2 * math.pi * 20.0 * 1e-3 / m_beams
+    assert g["spike_a_beams_theory"] == pytest.approx(jump, rel=1e-9)
+    assert g["base_a_amplitude"] == pytest.approx((2 * math.pi * 20.0) ** 2 * 1e-3)
+    assert g["red_peak_acc_beams_20"] <= g["base_a_amplitude"] / jump * (1 + 1e-9)
+    # the old reading, 40 samples per excitation period, misses the spike at the surface
+    assert g["red_peak_acc_sampled_20"] > 1.1 * g["red_peak_acc_20"]
+
+
+def test_time_response_peaks_against_dense_integration(time_default):
+    """The glued 20 Hz peak reductions against an independent solve_ivp (rtol 1e-12, dense
+    output read every 2 us), to the 0.1 % convergence criterion of the peaks."""
+    floor = fl.paper_floor(variant=2)
+    y, a, y0, a0 = dense_peaks(floor.masses, floor.stiffness, floor.damping, 20.0, 1e-3, 2.0)
+    assert time_default["red_peak_disp_20"] == pytest.approx(y0 / y[-1], rel=1e-3)
+    assert time_default["red_peak_acc_20"] == pytest.approx(a0 / a[-1], rel=1e-3)
+
+
 def test_time_response_other_parameters(time_other):
     g = time_other
     assert g["f_iso"] == pytest.approx(g["f_iso_sdof"], rel=0.01)
+    assert g["ramp_periods"] == 2.0 and g["fig7_frequency"] == 30.0
     for f, key in ((3.0, "3"), (30.0, "30")):
         expected = dense_reduction(f, variant=1, preset="bench_corrected", mp=300.0)
         assert g[f"red_steady_{key}"] == pytest.approx(expected, rel=2e-3)
+        assert g[f"red_peak_disp_smooth_{key}"] <= g[f"red_steady_{key}"] * (1 + 1e-3)
 
 
 def test_time_response_bad_parameters(tmp_path):
     assert "variant" in fails_early("time_response", tmp_path, variant=7)
     assert "frequencies" in fails_early("time_response", tmp_path, frequencies=[5.0, -2.0])
+    assert "ramp_periods" in fails_early("time_response", tmp_path, ramp_periods=1.3)
 
 
 # --- layer AFRs ------------------------------------------------------------------------------
