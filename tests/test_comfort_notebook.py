@@ -81,6 +81,55 @@ def test_parameters_reach_the_run(other):
     assert other["variant"] == 1 and other["halfwidth"] == 1.0 and other["mp-max"] == 350.0
 
 
+# --- the isolation criterion ----------------------------------------------------------------
+
+
+@pytest.mark.parametrize("run", ["default", "other"])
+def test_isolation_needs_the_one_mass_density(run, request):
+    """A base-excited mass isolates above sqrt(2) fn whatever the damping: 7.5 Hz is isolated
+    at every load iff the lightest floor has fn <= 7.5 / sqrt(2). The chain's first mode is a
+    little softer than the rigid bounce (membrane in series), so it isolates up to a slightly
+    higher density: rigid <= chain <= 1.05 rigid (5 %: the membrane's share, as the resonance
+    ends of the resonance-avoidance search, test above)."""
+    g = request.getfixturevalue(run)
+    m = g["layers-mass"] + g["mp-min"]
+    for key, c in (("printed", g["cra-as-printed"]), ("bench", g["cra-bench"])):
+        for skey, s in (("", 1.0), ("-cold", g["cra-cold"])):
+            rigid = (2 * np.pi * 7.5 / np.sqrt(2)) ** 2 * m / (s * c)
+            assert g[f"iso-rigid-{key}{skey}"] == pytest.approx(rigid, rel=1e-9)
+            assert rigid <= g[f"iso-needed-{key}{skey}"] <= 1.05 * rigid
+        # below the search range, no density in it can isolate 7.5 Hz at every load
+        if g[f"iso-needed-{key}"] < g["era-min"]:
+            assert g[f"iso-tones-{key}"] == "none" and g[f"iso-tones-temp-{key}"] == "none"
+            assert g[f"iso-tones-{key}-best"] > 1.0
+
+
+@pytest.mark.parametrize("preset, key", [("as_printed", "printed"), ("bench_corrected", "bench")])
+def test_best_isolation_design_against_brute_force(default, preset, key):
+    """Brute force: every Era on a 0.1 grid, the worst |Yp/Y0| at 7.5 and 38 Hz by a dense solve
+    over twice as many loads (which include the notebook's). The denser loads can only raise
+    the worst case, so the brute-force minimum is not below the notebook's best; it is above by
+    the load-sampling error only (a 10 kg/m^2 step moves the resonance ~0.2 Hz against a
+    half-power width of ~2 Hz: ~1 %; tolerance 2 %)."""
+    loads = np.linspace(default["mp-min"], default["mp-max"], 2 * int(default["n-loads-iso"]) - 1)
+    era = np.linspace(default["era-min"], default["era-max"], 161)
+    worst = [
+        np.abs(
+            fl.transmissibility_dense(
+                fl.paper_floor(2, preset=preset, Era=e, mp=loads), [7.5, 38.0]
+            )
+        )[..., -1].max()
+        for e in era
+    ]
+    best = default[f"iso-tones-{key}-best"]
+    assert min(worst) >= best * (1 - 1e-6)
+    assert min(worst) <= best * (1 + 2e-2)
+    assert era[int(np.argmin(worst))] == pytest.approx(
+        default[f"iso-tones-{key}-best-era"], abs=0.2
+    )
+    assert (min(worst) <= 1.0) == (default[f"iso-tones-{key}"] != "none")
+
+
 @pytest.mark.parametrize(
     "parameters, message",
     [
@@ -88,6 +137,7 @@ def test_parameters_reach_the_run(other):
         ({"mp_min": -100.0}, "mp_min"),
         ({"Era_min": 30.0}, "Era_min"),
         ({"band_halfwidth": -1.0}, "band_halfwidth"),
+        ({"n_loads_iso": 1}, "n_loads_iso"),
     ],
 )
 def test_bad_parameters_stop_early(tmp_path, parameters, message):
