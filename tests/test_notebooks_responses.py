@@ -163,6 +163,11 @@ def test_time_response_start_up_spike(time_default):
     assert g["red_peak_acc_beams_20"] <= g["base_a_amplitude"] / jump * (1 + 1e-9)
     # the old reading, 40 samples per excitation period, misses the spike at the surface
     assert g["red_peak_acc_sampled_20"] > 1.1 * g["red_peak_acc_20"]
+    # any smooth start removes the spike: the peaks include the steady state, so they are
+    # reduced no more than it, and far more than from the sine start
+    for n in (1, 2, 3, 5, 10):
+        assert g[f"red_peak_acc_ramp{n}"] <= g["red_steady_acc_20"] * (1 + 1e-3)
+        assert g[f"red_peak_acc_ramp{n}"] > 1.5 * g["red_peak_acc_20"]
 
 
 def test_time_response_peaks_against_dense_integration(time_default):
