@@ -1,4 +1,4 @@
-"""Execute the resonance-map, sensitivity and scorecard notebooks; check what they glue against physics."""
+"""Execute the resonance-map and sensitivity notebooks (the scorecard notebook: test_scorecard.py); check what they glue against physics."""
 
 from pathlib import Path
 
@@ -179,20 +179,3 @@ def test_sensitivity_other_point_and_bad_input(tmp_path):
     fails_early(tmp_path, "sensitivity", "preset", preset="nope")
     fails_early(tmp_path, "sensitivity", "mp", mp=-5.0)
     fails_early(tmp_path, "sensitivity", "n_samples", n_samples=10)
-
-
-# ----------------------------------------------------------------------------- scorecard
-def test_scorecard_counts(tmp_path):
-    g = run(tmp_path, "scorecard")
-    n = len(yaml.safe_load((ROOT / "data" / "paper_claims.yml").read_text())["claims"])
-    assert g["n_claims"] == n
-    for preset in ("as_printed", "bench_corrected"):
-        total = sum(g[f"n_{s}_{preset}"] for s in ("reproduced", "differs", "cannot_be_checked"))
-        assert total == n
-    assert (tmp_path / "tables" / "scorecard.csv").is_file()
-
-
-def test_scorecard_one_preset_and_bad_file(tmp_path):
-    g = run(tmp_path, "scorecard", presets="bench_corrected")
-    assert "n_reproduced_bench_corrected" in g and "n_reproduced_as_printed" not in g
-    fails_early(tmp_path, "scorecard", "claims_file", claims_file="data/nope.yml")
