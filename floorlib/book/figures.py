@@ -231,22 +231,20 @@ def glue_figure(key: str, fig, min_pt: float = MIN_FONT_PT) -> None:
 def format_value(value: float, unit: str = "", digits: int = 3) -> str:
     """A number with its unit for a figure label, in mathtext: ``1.92e5`` -> ``1.92×10$^{5}$``.
 
+    The book's one number formatter (:func:`floorlib.book.format.format_number`) in its
+    ``mathtext`` style, trailing zeros dropped, plain between 0.01 and 1000.
+
     Parameters
     ----------
     value : float
     unit : str
-        Appended after a thin space (e.g. ``"N/m"``).
+        Appended after a space (e.g. ``"N/m"``).
     digits : int
         Significant digits.
     """
-    value = float(value)
-    if value == 0 or 1e-2 <= abs(value) < 1e3:
-        text = f"{value:.{digits}g}"
-    else:
-        exponent = int(np.floor(np.log10(abs(value))))
-        mantissa = value / 10**exponent
-        text = f"{mantissa:.{digits}g}×10$^{{{exponent}}}$"
-    return f"{text} {unit}".strip()
+    from .format import format_number
+
+    return format_number(value, unit, digits, style="mathtext", trim=True, plain_range=(1e-2, 1e3))
 
 
 _KINDS = {
