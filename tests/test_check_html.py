@@ -88,6 +88,32 @@ PAGES = {
         '<aside class="system-message"><p>No key \u2018k\u2019 found in glue data</p></aside>'
     ),
     "cdn.html": page("", head='<link rel="stylesheet" href="https://cdn.example.org/font.css">'),
+    "enotation.html": page(
+        "<p>The stiffness is 2.5679e+07 N/m and the error 3.19e-14 %.</p>"
+        "<table><tr><th>k [N/m]</th></tr><tr><td>0.0e+00</td></tr></table>"
+        '<div class="cell_output docutils container"><div class="output text_html"><table>'
+        "<tr><td>1.5E3</td></tr></table></div></div>"
+        # not offenders: code, stream outputs, math, words and plain numbers
+        "<pre>x = 1e-5</pre><p><code>2e3</code>, version 1.0, case 3e, 10.15587/1729-4061, 12.5</p>"
+        '<span class="math notranslate nohighlight">\\(10^{-3}\\)</span>'
+    ),
+    "no_alt.html": page(
+        '<img src="_images/dot.png"><img src="_images/dot.png" alt=" ">'
+        '<img src="_images/dot.png" alt="../_images/dot.png">'
+    ),
+    # an equation and a table about 550 px wide: they fit at 1280 px, not at 400 px
+    "narrow_cut.html": page(
+        '<div class="math notranslate nohighlight" id="equation-mid" style="overflow: visible">\\['
+        + " + ".join(f"a_{{{i}}} x^{{{i}}}" for i in range(12))
+        + '\\]</div><div style="overflow: visible"><table id="tbl-mid" style="width: 560px">'
+        "<tr><td>a</td><td>b</td></tr></table></div>"
+    ),
+    "narrow_scrolls.html": page(
+        '<div class="math notranslate nohighlight" id="equation-mid" style="overflow-x: auto">\\['
+        + " + ".join(f"a_{{{i}}} x^{{{i}}}" for i in range(12))
+        + '\\]</div><div style="overflow-x: auto"><table id="tbl-mid" style="width: 560px">'
+        "<tr><td>a</td><td>b</td></tr></table></div>"
+    ),
 }
 
 
@@ -125,7 +151,13 @@ def details(problems, name):
 
 
 def test_good_pages_pass(problems):
-    for name in ("good.html", "other.html", "sub/index.html", "redirect.html"):
+    for name in (
+        "good.html",
+        "other.html",
+        "sub/index.html",
+        "redirect.html",
+        "narrow_scrolls.html",
+    ):
         assert name not in problems, [str(p) for p in problems[name]]
 
 
@@ -186,10 +218,38 @@ def test_non_local_request(problems):
     assert "https://cdn.example.org/font.css" in details(problems, "cdn.html")
 
 
+def test_e_notation_in_prose_and_tables_every_offender_listed(problems):
+    found = [p.detail for p in problems["enotation.html"] if p.kind == "e-notation"]
+    assert kinds(problems, "enotation.html") == {"e-notation"}
+    shown = sorted(d.split(" in ")[0] for d in found)
+    assert shown == ["0.0e+00", "1.5E3", "2.5679e+07", "3.19e-14"], found
+    assert any('"The stiffness is 2.5679e+07 N/m' in d for d in found)
+    assert "e-notation" not in kinds(problems, "good.html")
+
+
+def test_image_without_alt_text(problems):
+    found = [p.detail for p in problems["no_alt.html"] if p.kind == "image without alt text"]
+    assert len(found) == 3, found  # no alt, a blank one, a file name as alt
+    assert 'alt="../_images/dot.png"' in " | ".join(found)
+    assert "image without alt text" not in kinds(problems, "good.html")
+
+
+def test_display_math_and_tables_at_400_px(problems):
+    # they fit at 1280 px; at 400 px, cut off fails and a sideways-scrolling box passes
+    assert kinds(problems, "narrow_cut.html") == {
+        "math not scrollable at 400 px",
+        "table not scrollable at 400 px",
+    }
+    d = details(problems, "narrow_cut.html")
+    assert "#equation-mid" in d and "#tbl-mid" in d
+    assert "narrow_scrolls.html" not in problems
+
+
 def test_cli_exit_codes_and_screenshots(site, tmp_path, capsys):
     shots = tmp_path / "shots"
     assert ch.main([str(site), "--page", "good.html", "--screenshots", str(shots)]) == 0
     assert (shots / "good.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert (shots / "good.400px.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert ch.main([str(site), "--page", "missing_image.html", "-q"]) == 1
     err = capsys.readouterr().err
     assert "missing_image.html: missing image: _images/not-there.png" in err

@@ -6,7 +6,11 @@ The pages are served from a local HTTP server (127.0.0.1) and opened one after t
 other in one headless Chromium, driven through the DevTools protocol. After the
 page has loaded and MathJax has finished typesetting, a page fails if it has
 
-- a display equation or a prose table wider than its column (cut off at the page width);
+- a display equation or a prose table wider than its column at 1280 px (cut off at the page
+  width), or, at 400 px (a phone), wider than its column and not in a horizontally scrollable box;
+- e-notation in prose or tables (``2.5679e+07``, ``3.19e-14``: a number as Python prints it,
+  in a text node outside code blocks, math and stream outputs); every offender is listed;
+- an image without alt text (no ``alt``, an empty one, or one that is only a file name);
 - unrendered math: a math element MathJax did not typeset, a MathJax error, or raw
   ``$$``, ``\\(``, ``\\[``, ``\\begin{``, ``$\\cmd...$`` left in the text;
 - a missing image (not loaded, or a src that does not exist), or any local request
@@ -19,7 +23,9 @@ page has loaded and MathJax has finished typesetting, a page fails if it has
 - a request to a non-local URL (a CDN script, stylesheet, font, ...): the book works offline;
 - an uncaught JavaScript exception.
 
-It prints each problem as ``page: kind: detail`` and exits 1 if there is any.
+Every page is checked at 1280 px and again at 400 px (``--screenshots`` saves both:
+``page.png`` and ``page.400px.png``). It prints each problem as ``page: kind: detail``, all of
+them (the check does not stop at the first), and exits 1 if there is any.
 Chromium is Debian's ``chromium``: installed with apt-get when missing (as root), or
 named with ``--chromium PATH`` / ``$CHROMIUM``.
 """
@@ -81,6 +87,11 @@ PAGE_CHECK_JS = r"""
   ]);
   for (const i of imgs) {
     if (!i.complete || i.naturalWidth === 0) add('missing image', i.getAttribute('src'));
+    // alt text a reader (or a screen reader) can use: not absent, not empty, not a file name
+    const alt = (i.getAttribute('alt') || '').trim();
+    if (!alt || /^[^\s]*\.(png|svg|jpe?g|gif|webp)$/i.test(alt)) {
+      add('image without alt text', `${i.getAttribute('src')} (alt=${JSON.stringify(i.getAttribute('alt'))})`);
+    }
   }
   // math
   const mj = window.MathJax;
@@ -118,10 +129,20 @@ PAGE_CHECK_JS = r"""
                '.cell_output,.system-message,.glue-missing';
   const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
   const raw = [/\$\$/, /\\\(/, /\\\[/, /\\begin\{/, /\$[^$\s][^$]*\\[A-Za-z]+[^$]*\$/];
+  const ENOTATION = /(?<![\w.])[-+\u2212]?\d+(?:\.\d*)?[eE][-+\u2212]?\d+(?![\w.])/g;
+  // e-notation: prose and tables, notebook output tables too; not code, math or stream outputs
+  const skipE = 'script,style,pre,code,textarea,mjx-container,.highlight,kbd,samp,.math,' +
+                '.system-message,.glue-missing';
   for (let n = walker.nextNode(); n; n = walker.nextNode()) {
-    if (n.parentElement && n.parentElement.closest(skip)) continue;
+    const el = n.parentElement;
+    if (!el || el.closest(skipE)) continue;
     const t = n.textContent;
-    if (raw.some(r => r.test(t))) add('unrendered math', 'raw TeX in text: ' + t.trim());
+    if (!el.closest(skip) && raw.some(r => r.test(t))) add('unrendered math', 'raw TeX in text: ' + t.trim());
+    // e-notation as Python prints it (2.5679e+07, 3.19e-14, 0.0e+00): every one is listed
+    for (const m of t.matchAll(ENOTATION)) {
+      const at = m.index, ctx = t.slice(Math.max(0, at - 30), at + m[0].length + 30);
+      add('e-notation', `${m[0].trim()} in "${ctx.replace(/\s+/g, ' ').trim()}"`);
+    }
   }
   // glue and Sphinx warnings kept in the page
   for (const e of document.querySelectorAll('.glue-missing')) add('failed glue', e.textContent);
@@ -156,6 +177,55 @@ PAGE_CHECK_JS = r"""
   return JSON.stringify({problems, links, ids});
 })()
 """
+
+
+#: the width of a phone: a page is checked again at this width
+NARROW_PX = 400
+
+# Runs at NARROW_PX: a display equation or prose table wider than its column must sit in a box
+# the reader can scroll sideways (overflow-x auto/scroll) that itself fits the column.
+NARROW_CHECK_JS = r"""
+(() => {
+  const problems = [];
+  const add = (kind, detail) => problems.push([kind, String(detail).slice(0, 200)]);
+  const column = el => {  // the text column: the article, else the body
+    const a = el.closest('article, .bd-article, main') || document.body;
+    return a.getBoundingClientRect();
+  };
+  const scrollBox = (el, stop) => {  // the nearest box from el up to stop that scrolls sideways
+    for (let e = el; e; e = e.parentElement) {
+      const o = getComputedStyle(e).overflowX;
+      if ((o === 'auto' || o === 'scroll') && e.scrollWidth > e.clientWidth) return e;
+      if (e === stop) break;
+    }
+    return null;
+  };
+  const fits = (box, col) => box.getBoundingClientRect().right <= col.right + 2 &&
+                             box.getBoundingClientRect().left >= col.left - 2;
+  for (const d of document.querySelectorAll('div.math')) {
+    const m = d.querySelector('mjx-container[display="true"] mjx-math');
+    if (!m) continue;
+    const col = column(d), w = m.getBoundingClientRect().width;
+    if (w <= d.getBoundingClientRect().width + 2 && m.getBoundingClientRect().right <= col.right + 2) continue;
+    const box = scrollBox(m, d.parentElement);
+    if (!box || !fits(box, col)) {
+      const where = d.id || (d.closest('[id]') || {}).id || '?';
+      add('math not scrollable at NARROW px', `display equation #${where} is ${Math.round(w)} px wide in a ${Math.round(col.width)} px column and cannot be scrolled`);
+    }
+  }
+  for (const t of document.querySelectorAll('table')) {
+    if (t.closest('.cell_output, .output')) continue;
+    const col = column(t), w = t.getBoundingClientRect().width;
+    if (w <= col.width + 2 && t.getBoundingClientRect().right <= col.right + 2) continue;
+    const box = scrollBox(t, t.parentElement && t.parentElement.parentElement);
+    if (!box || !fits(box, col)) {
+      const where = t.id || (t.closest('[id]') || {}).id || '?';
+      add('table not scrollable at NARROW px', `table #${where} is ${Math.round(w)} px wide in a ${Math.round(col.width)} px column and cannot be scrolled`);
+    }
+  }
+  return JSON.stringify({problems});
+})()
+""".replace("NARROW", str(NARROW_PX))
 
 
 @dataclass
@@ -451,26 +521,56 @@ async def check_page(
                 Problem(page, "javascript error", text.splitlines()[0] if text else "?")
             )
 
+    stem = page.replace("/", "__").removesuffix(".html")
     if screenshots is not None:
-        metrics = await browser.send("Page.getLayoutMetrics")
-        size = metrics.get("cssContentSize") or metrics["contentSize"]
-        height = max(900, min(int(size["height"]), 16000))
-        # a viewport as tall as the page lays it out like a reader scrolling it
-        await browser.send(
-            "Emulation.setDeviceMetricsOverride",
-            width=1280,
-            height=height,
-            deviceScaleFactor=1,
-            mobile=False,
-        )
-        await asyncio.sleep(0.2)
-        shot = await browser.send("Page.captureScreenshot", format="png")
+        await _screenshot(browser, 1280, screenshots / f"{stem}.png")
+    # the same page on a phone: wide equations and tables must scroll inside the column
+    await browser.send(
+        "Emulation.setDeviceMetricsOverride",
+        width=NARROW_PX,
+        height=900,
+        deviceScaleFactor=1,
+        mobile=False,
+    )
+    try:
+        await asyncio.sleep(0.3)  # let the layout settle at the new width
+        res = await browser.send("Runtime.evaluate", expression=NARROW_CHECK_JS, returnByValue=True)
+        if "exceptionDetails" in res:
+            raise RuntimeError(f"{page}: narrow check script failed: {res['exceptionDetails']}")
+        narrow = json.loads(res["result"]["value"])["problems"]
+        problems += [Problem(page, kind, detail) for kind, detail in narrow]
+        if screenshots is not None:
+            await _screenshot(browser, NARROW_PX, screenshots / f"{stem}.{NARROW_PX}px.png")
+    finally:
         await browser.send("Emulation.clearDeviceMetricsOverride")
-        out = screenshots / (page.replace("/", "__").removesuffix(".html") + ".png")
-        out.write_bytes(base64.b64decode(shot["data"]))
     # de-duplicate
     unique = {(p.kind, p.detail): p for p in problems}
     return list(unique.values())
+
+
+async def _screenshot(browser: Browser, width: int, out: Path) -> None:
+    """A full-page PNG at ``width`` CSS px: a viewport as tall as the page lays it out."""
+    await browser.send(
+        "Emulation.setDeviceMetricsOverride",
+        width=width,
+        height=900,
+        deviceScaleFactor=1,
+        mobile=False,
+    )
+    await asyncio.sleep(0.2)
+    metrics = await browser.send("Page.getLayoutMetrics")
+    size = metrics.get("cssContentSize") or metrics["contentSize"]
+    height = max(900, min(int(size["height"]), 16000))
+    await browser.send(
+        "Emulation.setDeviceMetricsOverride",
+        width=width,
+        height=height,
+        deviceScaleFactor=1,
+        mobile=False,
+    )
+    await asyncio.sleep(0.2)
+    shot = await browser.send("Page.captureScreenshot", format="png")
+    out.write_bytes(base64.b64decode(shot["data"]))
 
 
 def list_pages(root: Path, patterns: list[str]) -> list[str]:
