@@ -61,3 +61,8 @@ runs:
     output: notebooks/performance.ipynb
     parameters: {}
     depends: [data/performance_full_size.json]
+  - template: notebooks/own_floor.ipynb
+    output: notebooks/own_floor.ipynb
+    title: "A floor that is not the paper's: the computation"
+    parameters: {}
+    depends: []
