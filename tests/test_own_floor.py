@@ -74,8 +74,10 @@ def test_single_mass_against_closed_forms(tmp_path):
 def test_default_chain_modes_against_an_eigen_solution(tmp_path):
     glued, t = run(tmp_path)
     masses, k = [25.0, 15.0, 100.0], [1.2e6, 2.0e7, 2.0e8]  # the parameters cell's defaults
-    K = np.diag([k[0] + k[1], k[1] + k[2], k[2]]) - np.diag([k[1], k[2]], 1) - np.diag(
-        [k[1], k[2]], -1
+    K = (
+        np.diag([k[0] + k[1], k[1] + k[2], k[2]])
+        - np.diag([k[1], k[2]], 1)
+        - np.diag([k[1], k[2]], -1)
     )
     w2 = np.sort(np.linalg.eigvals(np.linalg.inv(np.diag(masses)) @ K).real)
     assert t["modes"]["f_n [Hz]"].to_numpy() == pytest.approx(np.sqrt(w2) / (2 * math.pi))

@@ -1,0 +1,112 @@
+"""Each executed notebook page says how to re-run it with other parameters (a Sphinx extension).
+
+The pages under ``build/`` are notebooks that ``tools/build_book.py`` executed with papermill
+from a template, as ``book/manifest.yml`` lists (``template``, ``output``, ``parameters``).
+This extension puts an admonition under the page's title with the exact command that re-runs
+it: the template, this page's parameters as ``-p name value`` options, and the names of every
+parameter the template's ``parameters`` cell defines, with their defaults.
+
+Loaded through ``sphinx: local_extensions`` in ``_config.yml``.
+"""
+
+from __future__ import annotations
+
+import ast
+import json
+import shlex
+from pathlib import Path
+
+import yaml
+from docutils import nodes
+from sphinx.application import Sphinx
+
+MANIFEST = Path("book") / "manifest.yml"
+PAPERMILL = ".venv/bin/papermill"
+
+
+def load_runs(root: Path) -> dict[str, dict]:
+    """The manifest's runs by docname (``build/notebooks/layer_afr_v1``); {} without a manifest."""
+    path = root / MANIFEST
+    if not path.is_file():
+        return {}
+    runs = (yaml.safe_load(path.read_text()) or {}).get("runs") or []
+    out = {}
+    for run in runs:
+        docname = "build/" + Path(run["output"]).with_suffix("").as_posix()
+        out[docname] = run
+    return out
+
+
+def template_parameters(path: Path) -> dict[str, str]:
+    """``name -> default (source text)`` of the cell tagged ``parameters`` of a notebook."""
+    nb = json.loads(path.read_text())
+    for cell in nb["cells"]:
+        if "parameters" in cell.get("metadata", {}).get("tags", []):
+            source = "".join(cell["source"])
+            found = {}
+            for node in ast.parse(source).body:
+                if isinstance(node, ast.Assign | ast.AnnAssign):
+                    targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+                    for t in targets:
+                        if isinstance(t, ast.Name) and node.value is not None:
+                            found[t.id] = ast.get_source_segment(source, node.value)
+            return found
+    return {}
+
+
+def _option(name: str, value) -> str:
+    if isinstance(value, str | int | float) and not isinstance(value, bool):
+        return f"-p {name} {shlex.quote(str(value))}"
+    # lists, mappings and booleans go as YAML, which papermill reads with their types
+    return "-y " + shlex.quote(yaml.safe_dump({name: value}, default_flow_style=True).strip())
+
+
+def rerun_command(run: dict) -> str:
+    """The shell command that re-executes ``run`` (a manifest entry) into a new notebook."""
+    out = Path(run["output"]).name
+    options = [_option(k, v) for k, v in (run.get("parameters") or {}).items()]
+    return " ".join([PAPERMILL, run["template"], f"my_{out}", *options])
+
+
+def _add_note(app: Sphinx, doctree: nodes.document) -> None:
+    docname = app.env.docname
+    if not docname.startswith("build/"):
+        return
+    root = Path(app.srcdir)
+    run = load_runs(root).get(docname)
+    if run is None:
+        return
+    app.env.note_dependency(str(root / MANIFEST))  # a changed manifest re-reads the page
+    params = template_parameters(root / run["template"])
+    note = nodes.admonition(classes=["rerun-note", "tip"])
+    note += nodes.title(text="Re-run this page with other parameters")
+    text = nodes.paragraph()
+    text += nodes.Text(
+        "This page is the notebook "
+        f"{run['template']} executed with papermill by the book build. From the repository "
+        "root, this command runs it again with this page's parameters; change a value or add "
+        "-p name value for any other parameter:"
+    )
+    note += text
+    block = nodes.literal_block(text=rerun_command(run), language="bash")
+    block["classes"].append("rerun-command")
+    note += block
+    if params:
+        listed = nodes.paragraph()
+        listed += nodes.Text("Parameters (default): ")
+        for i, (name, default) in enumerate(params.items()):
+            if i:
+                listed += nodes.Text(", ")
+            listed += nodes.literal(text=f"{name} = {default}")
+        listed += nodes.Text(".")
+        note += listed
+    section = next(iter(doctree.findall(nodes.section)), None)
+    if section is not None and section.children and isinstance(section[0], nodes.title):
+        section.insert(1, note)
+    else:
+        doctree.insert(0, note)
+
+
+def setup(app: Sphinx) -> dict:
+    app.connect("doctree-read", _add_note)
+    return {"parallel_read_safe": True, "parallel_write_safe": True, "version": "1"}
