@@ -13,14 +13,18 @@ parse:
 
 bibtex_bibfiles:
   - book/references.bib
+# labels a reader can read: [Holovashchenko et al. 2025], [ISO 2631-1:1997] (tools/bib_style.py),
+# not the alpha style's [InternationalOfStandardization97]
+bibtex_default_style: authoryear
+bibtex_reference_style: label
 
 repository:
-  url: https://github.com/floor-vibration/floor-book
+  url: https://github.com/floor-vibration/floor-book   # GitHub-style: the theme builds the button links from it
   branch: main
 
 html:
-  use_repository_button: false
-  use_issues_button: false
+  use_repository_button: true
+  use_issues_button: true
   use_download_button: true   # pages in build/ are the executed notebooks: the button gives those
   comments:
     hypothesis: false
@@ -39,8 +43,13 @@ sphinx:
   extra_extensions:
     - sphinx-mathjax-offline
     - sphinx_exercise
+    - sphinx.ext.autodoc    # book/api.md: the API reference from floorlib's docstrings
+    - sphinx.ext.napoleon   # numpydoc-style docstring sections
   local_extensions:
     book_ext: tools   # tools/book_ext.py: cross-page glue tracked by Sphinx, failed glue shown, no thebe
+    rerun_note: tools   # tools/rerun_note.py: each executed notebook page says the command that re-runs it
+    bib_style: tools   # tools/bib_style.py: readable reference labels
+    glued_figure: tools   # tools/glued_figure.py: a numbered figure from another page's glued figure
   config:
     keep_warnings: true   # a warning also shows in the page, so tools/check_html.py sees it
     numfig: true
@@ -51,3 +60,17 @@ sphinx:
     html_static_path: ["_static"]
     html_css_files: ["book.css"]
     suppress_warnings: []
+    autodoc_member_order: bysource
+    autodoc_typehints: none   # the numpydoc sections carry the types (with their units)
+    autodoc_default_options: {members: true, undoc-members: false, show-inheritance: false}
+    napoleon_numpy_docstring: true
+    napoleon_google_docstring: false
+    napoleon_use_rtype: false
+    napoleon_use_param: false   # types as text, not cross-references to "sequence", "optional", ...
+    napoleon_use_ivar: true   # dataclass Attributes as fields: no duplicate attribute entries
+    nitpick_ignore:
+      - [py:data, REDUCTION_RANGES]   # floorlib.paper.scorecard.joint_miss names an undocumented constant
+    # Types in docstrings (numpy.ndarray, "float or (lo, hi)", "same shape") become class references;
+    # with no intersphinx offline only floorlib's own classes can resolve, so only those are checked.
+    nitpick_ignore_regex:
+      - [py:class, "(?!floorlib\\.).*"]

@@ -1,29 +1,24 @@
 # Table of contents: numbered parts. Executed notebooks live in build/ (made by tools/build_book.py).
+# Part captions name what the part does; the chapters inside carry their own titles.
 format: jb-book
 root: book/intro
 parts:
-  - caption: The floor and the model
+  - caption: The model
     numbered: true
     chapters:
       - file: book/floor_model
         sections:
           - file: build/notebooks/floor_schematics
-  - caption: Derivation
-    numbered: true
-    chapters:
       - file: book/derivation
         sections:
           - file: build/derivation/lagrange
           - file: build/derivation/transfer_functions
-  - caption: Bench identification
+  - caption: The paper's results, recomputed
     numbered: true
     chapters:
       - file: book/bench
         sections:
           - file: build/notebooks/bench
-  - caption: Responses
-    numbered: true
-    chapters:
       - file: book/responses
         sections:
           - file: build/notebooks/time_response_v2
@@ -31,31 +26,27 @@ parts:
           - file: build/notebooks/layer_afr_v1
           - file: build/notebooks/layer_afr_v2
           - file: build/notebooks/afr_comparison
-  - caption: Resonance maps
-    numbered: true
-    chapters:
       - file: book/resonance
         sections:
           - file: build/notebooks/resonance_maps
-  - caption: Comfort and design
-    numbered: true
-    chapters:
       - file: book/comfort
         sections:
           - file: build/notebooks/comfort_design
-  - caption: Beyond the paper
-    numbered: true
-    chapters:
-      - file: book/beyond
-        sections:
-          - file: build/notebooks/sensitivity
-          - file: build/notebooks/performance
-  - caption: Reproduction scorecard
+  - caption: Verdict and further work
     numbered: true
     chapters:
       - file: book/scorecard
         sections:
           - file: build/notebooks/scorecard
-  - caption: References
+      - file: book/beyond
+        sections:
+          - file: build/notebooks/sensitivity
+      - file: book/own_floor
+        sections:
+          - file: build/notebooks/own_floor
+  - caption: Appendices
     chapters:
+      - file: build/notebooks/performance
+      - file: book/notation
+      - file: book/api
       - file: book/references

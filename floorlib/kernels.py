@@ -209,7 +209,7 @@ def _first_peak_design(d, m, kinv, tau, f1, scan, tol, fr, peak):
 
 @nb.njit(cache=True, parallel=True)
 def first_peak(m, kinv, tau, f1, scan, tol, fr, peak):
-    """First local maximum of |Y_top / Y_0| per design: scan ``f1[d] * scan``, golden section.
+    """First local maximum of :math:`|Y_{top}/Y_0|` per design: scan ``f1[d] * scan``, golden section.
 
     Writes the peak frequency [Hz] (bracket midpoint, bracket narrower than ``tol``) and the
     gain there into ``fr`` and ``peak``; NaN where the scan finds no interior maximum.

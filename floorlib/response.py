@@ -232,7 +232,7 @@ def _surface_gain(floor: Floor, f: np.ndarray) -> np.ndarray:
 def resonance(
     floor: Floor, tol: float = 1e-4, window=(0.01, 2.0), points: int = 200, *, engine="auto"
 ):
-    """First resonance of the floor surface: the first peak of |Y_top / Y_0|.
+    """First resonance of the floor surface: the first peak of :math:`|Y_{top}/Y_0|`.
 
     A log-spaced scan of ``points`` frequencies over ``window`` times the first undamped natural
     frequency brackets the first local maximum (heavy damping moves the peak far below it);
@@ -245,7 +245,7 @@ def resonance(
     fr : ndarray of ``floor.shape``
         Frequency of the peak [Hz] (NaN where the scan finds no interior peak).
     peak : ndarray of ``floor.shape``
-        |Y_top / Y_0| at ``fr`` [-].
+        :math:`|Y_{top}/Y_0|` at ``fr`` [-].
 
     Examples
     --------
