@@ -13,10 +13,6 @@ parse:
 
 bibtex_bibfiles:
   - book/references.bib
-# labels a reader can read: [Holovashchenko et al. 2025], [ISO 2631-1:1997] (tools/bib_style.py),
-# not the alpha style's [InternationalOfStandardization97]
-bibtex_default_style: authoryear
-bibtex_reference_style: label
 
 repository:
   url: https://github.com/floor-vibration/floor-book   # GitHub-style: the theme builds the button links from it
@@ -60,17 +56,19 @@ sphinx:
     html_static_path: ["_static"]
     html_css_files: ["book.css"]
     suppress_warnings: []
+    # reference labels a reader can read: [Holovashchenko et al. 2025], [ISO 2631-1:1997]
+    # (tools/bib_style.py), not the alpha style's [InternationalOfStandardization97]
+    bibtex_default_style: authoryear
+    bibtex_reference_style: label
     autodoc_member_order: bysource
     autodoc_typehints: none   # the numpydoc sections carry the types (with their units)
-    autodoc_default_options: {members: true, undoc-members: false, show-inheritance: false}
     napoleon_numpy_docstring: true
     napoleon_google_docstring: false
     napoleon_use_rtype: false
     napoleon_use_param: false   # types as text, not cross-references to "sequence", "optional", ...
     napoleon_use_ivar: true   # dataclass Attributes as fields: no duplicate attribute entries
-    nitpick_ignore:
-      - [py:data, REDUCTION_RANGES]   # floorlib.paper.scorecard.joint_miss names an undocumented constant
     # Types in docstrings (numpy.ndarray, "float or (lo, hi)", "same shape") become class references;
     # with no intersphinx offline only floorlib's own classes can resolve, so only those are checked.
     nitpick_ignore_regex:
       - [py:class, "(?!floorlib\\.).*"]
+      - [py:data, "REDUCTION_RANGES"]   # floorlib.paper.scorecard.joint_miss names an undocumented constant

@@ -220,8 +220,8 @@ def admissible_range(
 
     Examples
     --------
-    A one-mass floor of 100 kg on absorbers of 1e5 N/m each, with density x:
-    the resonance sqrt(1e5 x / 100) / (2 pi) is below 5 Hz for x < 0.987.
+    A one-mass floor of 100 kg on absorbers of 10⁵ N/m each, with density x:
+    the resonance sqrt(10⁵ x / 100) / (2 pi) is below 5 Hz for x < 0.987.
 
     >>> import numpy as np
     >>> fn = lambda x: np.sqrt(1e5 * x / 100.0) / (2 * np.pi)

@@ -11,7 +11,7 @@ Two engines compute it. ``"numba"`` (the default when numba imports) runs the co
 of :mod:`floorlib.kernels`: the same recursion without divisions, parallel over designs, in
 blocks of frequencies, writing straight into the output array (or into ``out=``), so memory
 beyond the output stays bounded. ``"numpy"`` evaluates :func:`chain_ratios` over chunks of
-designs (bounded temporaries). Both equal the dense solve to rounding (tests: 1e-10 relative).
+designs (bounded temporaries). Both equal the dense solve to rounding (tests: 10⁻¹⁰ relative).
 """
 
 from __future__ import annotations

@@ -66,7 +66,7 @@ def simulate(
     f : float
         Excitation frequency [Hz], > 0.
     Y0 : float
-        Base displacement amplitude [m], > 0 (the paper: 1e-3 m).
+        Base displacement amplitude [m], > 0 (the paper: 1 mm).
     t_end : float, optional
         Duration [s]; default 2 s or 20 periods, whichever is longer.
     points_per_period : int

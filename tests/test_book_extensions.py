@@ -109,3 +109,43 @@ def test_the_book_bibliography_has_no_alpha_style_labels():
 def test_the_papers_references_are_in_the_bibliography(key):
     bib = parse_string((REPO / "book" / "references.bib").read_text(), "bibtex")
     assert key in bib.entries
+
+
+gf = _load("glued_figure")
+
+
+def test_glued_figure_reads_the_image_papermill_recorded(tmp_path):
+    import base64
+    import json
+
+    png = b"\x89PNG\r\n\x1a\nfake"
+    nb = {
+        "cells": [
+            {"cell_type": "code", "outputs": [{"data": {"text/plain": "1"}, "metadata": {}}]},
+            {
+                "cell_type": "code",
+                "outputs": [
+                    {
+                        "data": {
+                            "application/papermill.record/image/png": base64.b64encode(
+                                png
+                            ).decode(),
+                            "application/papermill.record/text/plain": "<Figure>",
+                        },
+                        "metadata": {"scrapbook": {"name": "fig-a"}},
+                    },
+                    {
+                        "data": {"application/papermill.record/text/plain": "3.0"},
+                        "metadata": {"scrapbook": {"name": "x"}},
+                    },
+                ],
+            },
+        ]
+    }
+    path = tmp_path / "n.ipynb"
+    path.write_text(json.dumps(nb))
+    assert gf.glued_image(path, "fig-a") == (png, ".png")
+    with pytest.raises(ValueError, match="glue key 'x' holds no image"):
+        gf.glued_image(path, "x")
+    with pytest.raises(KeyError, match="no glue key 'nope'"):
+        gf.glued_image(path, "nope")

@@ -132,7 +132,7 @@ PAGE_CHECK_JS = r"""
   const ENOTATION = /(?<![\w.])[-+\u2212]?\d+(?:\.\d*)?[eE][-+\u2212]?\d+(?![\w.])/g;
   // e-notation: prose and tables, notebook output tables too; not code, math or stream outputs
   const skipE = 'script,style,pre,code,textarea,mjx-container,.highlight,kbd,samp,.math,' +
-                '.system-message,.glue-missing';
+                '.system-message,.glue-missing,.sig';  // .sig: a Python signature is code
   for (let n = walker.nextNode(); n; n = walker.nextNode()) {
     const el = n.parentElement;
     if (!el || el.closest(skipE)) continue;
