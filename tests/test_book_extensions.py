@@ -30,7 +30,7 @@ bs = _load("bib_style")
 
 def papermill_parameters(command: str) -> dict:
     """The parameters papermill's CLI would pass for ``command`` (its own parsing of -p, -y)."""
-    words = shlex.split(command)
+    words = shlex.split(command.replace("\\\n", " "))  # as a shell joins continued lines
     params = {}
     i = 0
     while i < len(words):
@@ -52,7 +52,8 @@ def test_every_manifest_run_gets_a_command_papermill_reads_back():
     for docname, run in runs.items():
         assert docname == "build/" + run["output"].removesuffix(".ipynb")
         command = rn.rerun_command(run)
-        words = shlex.split(command)
+        words = shlex.split(command.replace("\\\n", " "))
+        assert all(len(line) <= 72 for line in command.splitlines()), command
         assert words[:2] == [".venv/bin/papermill", run["template"]]
         assert not words[2].startswith("build/"), "the command must not overwrite the book's copy"
         assert papermill_parameters(command) == (run.get("parameters") or {}), command

@@ -65,7 +65,8 @@ def rerun_command(run: dict) -> str:
     """The shell command that re-executes ``run`` (a manifest entry) into a new notebook."""
     out = Path(run["output"]).name
     options = [_option(k, v) for k, v in (run.get("parameters") or {}).items()]
-    return " ".join([PAPERMILL, run["template"], f"my_{out}", *options])
+    # one option per line (shell line continuations), so the command fits a narrow column
+    return " \\\n    ".join([f"{PAPERMILL} {run['template']}", f"my_{out}", *options])
 
 
 def _add_note(app: Sphinx, doctree: nodes.document) -> None:
@@ -81,12 +82,16 @@ def _add_note(app: Sphinx, doctree: nodes.document) -> None:
     note = nodes.admonition(classes=["rerun-note", "tip"])
     note += nodes.title(text="Re-run this page with other parameters")
     text = nodes.paragraph()
+    text += nodes.Text("This page is the notebook ")
+    text += nodes.literal(text=run["template"])
     text += nodes.Text(
-        "This page is the notebook "
-        f"{run['template']} executed with papermill by the book build. From the repository "
-        "root, this command runs it again with this page's parameters; change a value or add "
-        "-p name value for any other parameter:"
+        ", executed with papermill by the book build. From the repository root, this command "
+        "runs it again with this page's parameters; change a value, or add "
     )
+    text += nodes.literal(text="-p name value")
+    text += nodes.Text(" for any other parameter (")
+    text += nodes.literal(text="-y")
+    text += nodes.Text(" with YAML for a list):")
     note += text
     block = nodes.literal_block(text=rerun_command(run), language="bash")
     block["classes"].append("rerun-command")
