@@ -99,6 +99,13 @@ def test_negative_and_zero_values():
     assert nf.format_number(np.float64(0.0), "Hz") == "0\u00a0Hz"  # not 0.0e+00
 
 
+def test_integers_are_counts_and_never_rounded():
+    assert nf.format_number(12, sig=1) == "12"
+    assert nf.format_number(np.int64(40)) == "40"
+    assert plain(nf.format_number(123456, sig=2)) == "1.23456 × 10⁵"
+    assert nf.format_number(12.0, sig=1) == "10"  # a float is a measurement: rounded
+
+
 def test_no_e_notation_for_any_magnitude():
     for x in (1e-300, 3.19e-14, 2.5679e7, 1e300, -1e-9):
         assert not re.search(r"\d[eE][+-]?\d", nf.format_number(x))

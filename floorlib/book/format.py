@@ -22,6 +22,7 @@ text, so the prose shows ``{glue:text}`notebooks/x.ipynb::key``` with no format 
 from __future__ import annotations
 
 import math
+import numbers
 import re
 from decimal import ROUND_HALF_UP, Decimal
 
@@ -80,6 +81,7 @@ def format_number(
         ``""`` for a pure number. ``"%"`` is written with a space too (``12 %``), as SI does.
     sig : int
         Significant figures (>= 1). Trailing zeros are kept (``10.0`` has 3) unless ``trim``.
+        An integer ``value`` (a count) is written exactly, all its digits and no decimals.
     style : {"unicode", "mathtext"}
         ``"unicode"``: ``2.57 × 10⁷`` with a true minus sign (prose, tables).
         ``"mathtext"``: ``2.57×10$^{7}$`` with an ASCII ``-`` and a plain space before the unit
@@ -108,6 +110,8 @@ def format_number(
     x = _check_finite(value, name)
     if isinstance(sig, bool) or not isinstance(sig, int) or sig < 1:
         raise ValueError(f"sig = {sig!r}: expected an integer >= 1")
+    if isinstance(value, numbers.Integral) and not isinstance(value, bool):
+        sig = len(str(abs(int(value))))  # a count is exact: 12 masses, never "10" or "12.0"
     if style not in _STYLES:
         raise ValueError(f"style = {style!r}: expected one of {', '.join(_STYLES)}")
     low, high = plain_range
