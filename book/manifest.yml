@@ -66,3 +66,8 @@ runs:
     output: notebooks/performance.ipynb
     parameters: {}
     depends: [data/performance_full_size.json, data/floor_parameters.yml]
+  - template: notebooks/own_floor.ipynb
+    output: notebooks/own_floor.ipynb
+    title: "A floor that is not the paper's: the computation"
+    parameters: {}
+    depends: []

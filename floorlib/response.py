@@ -11,7 +11,7 @@ Two engines compute it. ``"numba"`` (the default when numba imports) runs the co
 of :mod:`floorlib.kernels`: the same recursion without divisions, parallel over designs, in
 blocks of frequencies, writing straight into the output array (or into ``out=``), so memory
 beyond the output stays bounded. ``"numpy"`` evaluates :func:`chain_ratios` over chunks of
-designs (bounded temporaries). Both equal the dense solve to rounding (tests: 1e-10 relative).
+designs (bounded temporaries). Both equal the dense solve to rounding (tests: 10⁻¹⁰ relative).
 """
 
 from __future__ import annotations
@@ -256,7 +256,7 @@ def _surface_gain(floor: Floor, f: np.ndarray) -> np.ndarray:
 def resonance(
     floor: Floor, tol: float = 1e-4, window=(0.01, 2.0), points: int = 200, *, engine="auto"
 ):
-    """First resonance of the floor surface: the first peak of |Y_top / Y_0|.
+    """First resonance of the floor surface: the first peak of :math:`|Y_{top}/Y_0|`.
 
     A log-spaced scan of ``points`` frequencies over ``window`` times the first undamped natural
     frequency brackets the first local maximum (heavy damping moves the peak far below it);
@@ -282,7 +282,7 @@ def resonance(
     fr : ndarray of ``floor.shape``
         Frequency of the peak [Hz] (NaN where the scan finds no interior peak).
     peak : ndarray of ``floor.shape``
-        |Y_top / Y_0| at ``fr`` [-].
+        :math:`|Y_{top}/Y_0|` at ``fr`` [-].
 
     Examples
     --------
