@@ -70,4 +70,4 @@ runs:
     output: notebooks/own_floor.ipynb
     title: "A floor that is not the paper's: the computation"
     parameters: {}
-    depends: []
+    depends: [data/floor_parameters.yml]
