@@ -357,11 +357,25 @@ class LimitRange:
         return float(sum(hi - lo for lo, hi in self.intervals))
 
     def overlap(self, lo: float, hi: float) -> float:
-        """Fraction of ``[lo, hi]`` (``lo < hi``) that meets the limit, 0 to 1."""
+        """Fraction of ``[lo, hi]`` (``lo < hi``) that meets the limit, 0 to 1.
+
+        Parameters
+        ----------
+        lo, hi : float
+            The range [design-variable unit], ``lo < hi``.
+        """
         return AdmissibleRange.overlap(self, lo, hi)
 
     def describe(self, fmt: str = ".2f", unit: str = "") -> str:
-        """The intervals as text, e.g. ``"6.02-12.31"``, or ``"none"``."""
+        """The intervals as text, e.g. ``"6.02-12.31"``, or ``"none"``.
+
+        Parameters
+        ----------
+        fmt : str
+            Format of each end, e.g. ``".2f"``.
+        unit : str
+            Appended after the intervals, e.g. ``"kg/m^2"``; empty: nothing appended.
+        """
         return AdmissibleRange.describe(self, fmt, unit)
 
 
@@ -382,13 +396,15 @@ def limit_range(
         every condition, shape ``(k, ...)``; the worst case is the largest over the
         conditions. The conditions are samples: choose them dense enough (refine and compare).
     x_min, x_max : float
-        Search range, ``x_min < x_max``.
+        Search range [design-variable unit], ``x_min < x_max``.
     limit : float
-        The largest admissible worst case.
+        The largest admissible worst case [unit of the values of ``metric_fn``], e.g. 1 for
+        a gain [-].
     n_grid : int
         Scan points (>= 3); pockets narrower than the grid step can be missed.
     xtol : float
-        Bisection tolerance on each interval end, and tolerance of the best design value.
+        Bisection tolerance on each interval end, and tolerance of the best design value
+        [design-variable unit].
 
     Returns
     -------

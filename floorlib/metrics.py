@@ -67,7 +67,8 @@ def peak(t, x) -> np.ndarray:
     t : array_like, shape (nt,)
         Increasing times [s] (need not be uniform).
     x : array_like, shape (nt,) or (nt, k)
-        Samples.
+        Samples at the times ``t`` [any unit; the peak is in the same], one column per
+        signal for shape (nt, k).
 
     Returns
     -------
@@ -78,11 +79,14 @@ def peak(t, x) -> np.ndarray:
 
     Examples
     --------
-    >>> t = np.linspace(0.0, 1.0, 41)  # 8 samples per period: the samples miss the crest
+    A sine of crest 1 at 5 Hz, 8 samples per period: the largest sample misses the crest by
+    4.5 %, the parabola through it and its neighbours by 0.6 % (16 per period: 0.02 %).
+
+    >>> t = np.linspace(0.0, 1.0, 41)
     >>> round(float(np.max(np.abs(np.sin(2 * np.pi * 5 * t + 0.3)))), 4)
-    0.9887
+    0.9553
     >>> round(float(peak(t, np.sin(2 * np.pi * 5 * t + 0.3))), 4)
-    0.9999
+    0.9944
     """
     t = np.asarray(t, dtype=float)
     x = np.asarray(x, dtype=float)
@@ -157,10 +161,16 @@ def start_up_reduction(
         Record length [s]; default max(2 s, 20 periods), and at least the smooth start plus
         8 periods.
     ramp_periods : float
-        0: the sine from rest (the paper's start, with its velocity jump); >= 1: a
-        raised-cosine smooth start over that many periods.
+        Length of the start in excitation periods [-]. 0: the sine from rest (the paper's
+        start, with its velocity jump); a whole or half number >= 1: a raised-cosine smooth
+        start over that many periods.
     points_per_period : int
         Samples per period of the fastest motion alive.
+
+    Returns
+    -------
+    Reduction
+        Steady-state and peak reductions [-], base -> every mass.
 
     Examples
     --------

@@ -58,7 +58,14 @@ def check_ramp(ramp_periods) -> float:
 
     The ramp ends where ``sin(2 pi f t)`` is zero only for whole or half periods; there the
     envelope's curvature step meets a zero of the sine, so the base acceleration stays
-    continuous."""
+    continuous.
+
+    Parameters
+    ----------
+    ramp_periods : float
+        Length of the smooth start in excitation periods [-]: 0, or a whole or half number
+        >= 1; anything else raises ``ValueError``.
+    """
     try:
         r = float(ramp_periods)
     except (TypeError, ValueError):
@@ -77,6 +84,23 @@ def base_motion(t, f: float, Y0: float, ramp_periods: float = 0.0):
     ``y0 = Y0 e(t) sin(2 pi f t)`` with ``e = (1 - cos(pi t / T)) / 2`` for ``t < T`` and
     ``e = 1`` after, ``T = ramp_periods / f``; ``ramp_periods = 0`` is the sine from rest
     (``e = 1``).
+
+    Parameters
+    ----------
+    t : array_like
+        Times [s], >= 0.
+    f : float
+        Excitation frequency [Hz], > 0.
+    Y0 : float
+        Base displacement amplitude [m].
+    ramp_periods : float
+        Length ``T f`` of the raised-cosine start in excitation periods [-]
+        (:func:`check_ramp`); 0: the sine from rest.
+
+    Returns
+    -------
+    y0, v0, a0 : numpy.ndarray
+        Displacement [m], velocity [m/s] and acceleration [m/s^2], each of the shape of ``t``.
 
     Examples
     --------

@@ -76,8 +76,9 @@ def exact_response(
         Output samples per period of the highest frequency present
         (:func:`floorlib.timedomain.output_times`).
     ramp_periods : float
-        Smooth start over this many excitation periods (raised cosine, >= 1); 0: the
-        paper's sine from rest.
+        Smooth start over this many excitation periods [-] (raised cosine; 0, or a whole or
+        half number >= 1, :func:`floorlib.timedomain.check_ramp`); 0: the paper's sine from
+        rest.
     resolve_modes : bool
         Sample the chain's upper modes while they live (default); False: 40-per-period-style
         sampling at the excitation's rate only, which misses the start-up spike.
@@ -92,10 +93,21 @@ def exact_response(
 
     Examples
     --------
+    One mass ``m = 100`` kg on ``k = 4e5`` N/m and ``b = 400`` N s/m (10.1 Hz, 3.2 % damping)
+    at 5 Hz: it starts from rest (to round-off), and once the start-up transient has decayed
+    (``exp(-b t / 2 m)``) it moves with the textbook amplitude
+    ``Y0 |k + j w b| / |k - m w^2 + j w b|``.
+
+    >>> import numpy as np
     >>> import floorlib as fl
-    >>> r = exact_response(fl.chain([100.0], [4e5], [400.0]), 5.0, t_end=1.0)
-    >>> float(abs(r.y[0, 0])), float(abs(r.v[0, 0]))  # from rest
+    >>> from floorlib.timedomain import steady_amplitude
+    >>> r = exact_response(fl.chain([100.0], [4e5], [400.0]), 5.0, t_end=5.0)
+    >>> round(abs(float(r.y[0, 0])), 12), round(abs(float(r.v[0, 0])), 12)  # from rest
     (0.0, 0.0)
+    >>> w = 2 * np.pi * 5.0
+    >>> Y = 1e-3 * abs(4e5 + 1j * w * 400.0) / abs(4e5 - 100.0 * w**2 + 1j * w * 400.0)
+    >>> round(float(steady_amplitude(r.t, r.y, 5.0, 5)[0]) * 1e3, 4), round(Y * 1e3, 4)  # [mm]
+    (1.3271, 1.3271)
     """
     ramp = check_ramp(ramp_periods)
     if t is None:
