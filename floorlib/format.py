@@ -51,6 +51,15 @@ def _check_finite(value, name: str) -> float:
 def format_unit(unit: str) -> str:
     """A unit as text: ``*`` -> ``·``, ``^2`` -> ``²``, ``^-1`` -> ``⁻¹``; other text unchanged.
 
+    Parameters
+    ----------
+    unit : str
+        A unit as written in the data files (pint's notation, e.g. ``"N*s/m^3"``).
+
+    Returns
+    -------
+    str
+
     Examples
     --------
     >>> format_unit("N*s/m"), format_unit("m/s^2"), format_unit("1/m^2"), format_unit("s^-1")
@@ -75,7 +84,8 @@ def format_number(
     Parameters
     ----------
     value : float
-        A finite real number (a numpy scalar works); NaN and infinity raise ``ValueError``.
+        A finite real number [in ``unit``] (a numpy scalar works); NaN and infinity raise
+        ``ValueError``.
     unit : str
         Written after a no-break space, through :func:`format_unit` (``"N*s/m"`` -> ``N·s/m``);
         ``""`` for a pure number. ``"%"`` is written with a space too (``12 %``), as SI does.
@@ -89,7 +99,7 @@ def format_number(
     trim : bool
         Drop trailing zeros of the mantissa (``1.50`` -> ``1.5``).
     plain_range : (float, float)
-        Numbers whose rounded magnitude lies in ``[low, high)`` are written without a power of
+        Magnitudes [in ``unit``]: numbers whose rounded magnitude lies in ``[low, high)`` are written without a power of
         ten; others (except zero) as ``m × 10ⁿ`` with ``1 <= |m| < 10``.
     name : str
         Named in the error message for a bad value.
@@ -151,6 +161,20 @@ def _trim(digits: str) -> str:
 
 def formatter(unit: str = "", sig: int = 3, **options):
     """A one-argument function formatting like :func:`format_number` (for table columns).
+
+    Parameters
+    ----------
+    unit : str
+        The column's unit, as for :func:`format_number`.
+    sig : int
+        Significant figures.
+    **options
+        Further keywords of :func:`format_number` (``style``, ``trim``, ``plain_range``).
+
+    Returns
+    -------
+    callable
+        ``value -> str``.
 
     Examples
     --------
