@@ -1,4 +1,4 @@
-"""Compiled kernels (numba) for the chain response: transmissibility and first resonance.
+"""Compiled kernels (numba) for the chain response, its summaries and the first resonance.
 
 The recursion is the one of :mod:`floorlib.response`, written without divisions. For a unit
 motion of the top mass, march down the chain carrying the mass's amplitude ``Y`` and the force
@@ -7,21 +7,33 @@ motion of the top mass, march down the chain carrying the mass's amplitude ``Y``
     Y_{i-1} = Y_i - G_i / z_i            G_{i-1} = G_i + w^2 m_{i-1} Y_{i-1}
 
 until ``Y_{-1}``, the base. Scaling the pair (Y, G) by ``z_i / k_i = 1 + j w b_i / k_i`` at every
-link (it cancels, see below) turns this into products and sums only::
+link (it cancels) turns this into products and sums only::
 
     Y' = zt_i Y - G / k_i                G' = zt_i G + w^2 m_{i-1} Y'      (zt_i = 1 + j w b_i/k_i)
 
 The scaled amplitude of mass i carries the factors of the links above it, so
 ``Y_i / Y_0 = Yt_i * prod(zt_0 .. zt_i) / Yt_{-1}``: one complex reciprocal per frequency, the
-rest multiply-adds on real and imaginary parts that the compiler vectorises over a block of
-frequencies. Dividing by k_i keeps the scaled values near the physical ones (no overflow for
-long chains). Designs run in parallel (``prange``); every thread works on ``BLOCK`` frequencies
-at a time in small work arrays, so memory beyond the output stays bounded.
+rest multiply-adds that the compiler vectorises over a block of frequencies.
+
+**Any chain length.** For long chains or high frequencies ``Yt`` grows like the product of the
+links' ``w^2 m / k`` and overflows double precision (n = 100 at 1 kHz: 1e300), although the answer
+``|H|`` (down to 1e-300) is representable. Every block checks the pair at the base and the
+product at the top (an overflow anywhere shows there as inf or NaN); a frequency that leaves
+``[2^-SHIFT, 2^SHIFT]`` is recomputed by :func:`_point_scaled`, which carries the pair as
+mantissa times ``2^e``, rescaling by exact powers of two, and forms ``H`` with ``ldexp``. The
+common case never rescales and stays bitwise equal to the unscaled recursion.
+
+**Threads.** The kernels are serial, compiled with ``nogil=True`` and ``cache=True``, and take a
+range of designs ``d0:d1``; :func:`run` splits the designs over threads (one call, so one set
+of work arrays, per thread). One compiled kernel serves the serial and the parallel case, which
+keeps the first use of a fresh process (compile) short.
 """
 
 from __future__ import annotations
 
 import math
+import threading
+from concurrent.futures import ThreadPoolExecutor
 
 import numba as nb
 import numpy as np
@@ -29,39 +41,41 @@ from numba.extending import overload
 
 BLOCK = 256  # frequencies per block: work arrays of 2 (n + 1) x 256 float64 stay in L1/L2 cache
 PARALLEL_MIN_WORK = 1 << 16  # below this many design-frequency-mass values run in one thread
+SHIFT = 280  # rescale by 2^-SHIFT when a value passes 2^SHIFT (and up below 2^-SHIFT)
+BIG = 2.0**SHIFT
+TINY = 2.0**-SHIFT
+
+_pool: ThreadPoolExecutor | None = None
+_pool_lock = threading.Lock()
 
 
-@nb.njit(cache=True, inline="always")
-def _block_state(m, kinv, tau, w, j0, nb_, Yr, Yi, Gr, Gi):
-    """Scaled amplitudes ``Yt_i`` (rows 1..n for masses 0..n-1, row 0 the base) for one block."""
-    n = m.shape[0]
-    for jj in range(nb_):
-        wj = w[j0 + jj]
-        Yr[n, jj] = 1.0
-        Yi[n, jj] = 0.0
-        Gr[jj] = wj * wj * m[n - 1]
-        Gi[jj] = 0.0
-    for i in range(n - 1, -1, -1):
-        ki = kinv[i]
-        ti = tau[i]
-        mb = m[i - 1] if i > 0 else 0.0
-        for jj in range(nb_):
-            wj = w[j0 + jj]
-            zi = wj * ti  # zt = 1 + j zi
-            yr = Yr[i + 1, jj]
-            yi = Yi[i + 1, jj]
-            gr = Gr[jj]
-            gi = Gi[jj]
-            nyr = yr - zi * yi - ki * gr
-            nyi = yi + zi * yr - ki * gi
-            Yr[i, jj] = nyr
-            Yi[i, jj] = nyi
-            s = wj * wj * mb
-            Gr[jj] = gr - zi * gi + s * nyr
-            Gi[jj] = gi + zi * gr + s * nyi
+def threads() -> int:
+    """Threads the kernels use: numba's ``NUMBA_NUM_THREADS`` (default: the CPU count)."""
+    return max(1, int(nb.config.NUMBA_NUM_THREADS))
 
 
-@nb.njit(cache=True, inline="always")
+def run(kernel, designs: int, work: int, *args) -> None:
+    """Call ``kernel(*args, d0, d1)`` over the designs, split into one range per thread.
+
+    ``work`` (design-frequency-mass values) below :data:`PARALLEL_MIN_WORK` runs in the calling
+    thread: waking threads costs more than it saves.
+    """
+    global _pool
+    nt = min(threads(), designs)
+    if nt <= 1 or work < PARALLEL_MIN_WORK:
+        kernel(*args, 0, designs)
+        return
+    with _pool_lock:
+        if _pool is None:
+            _pool = ThreadPoolExecutor(max_workers=threads() - 1, thread_name_prefix="floorlib")
+    edges = [designs * t // nt for t in range(nt + 1)]
+    futures = [_pool.submit(kernel, *args, edges[t], edges[t + 1]) for t in range(1, nt)]
+    kernel(*args, edges[0], edges[1])
+    for fut in futures:
+        fut.result()
+
+
+@nb.njit(cache=True)
 def _power_factor(wj, power):
     """``(j w)^power`` as (real, imag)."""
     if power == 0:
@@ -75,7 +89,7 @@ def _store(out, d, j, col, hr, hi):
     """``out[d, j, col] = hr + j hi``, or ``|hr + j hi|`` when ``out`` is real (compiled below)."""
 
 
-@overload(_store, inline="always")
+@overload(_store)
 def _store_by_dtype(out, d, j, col, hr, hi):
     if isinstance(out.dtype, nb.types.Complex):
 
@@ -90,136 +104,296 @@ def _store_by_dtype(out, d, j, col, hr, hi):
     return store_magnitude
 
 
-@nb.njit(cache=True)
-def _response_design(d, m, kinv, tau, w, power, surface, out):
-    """One design ``d`` of :func:`response`, block by block.
+def _store_scaled(out, d, j, col, hr, hi, e):
+    """:func:`_store` of ``(hr + j hi) 2^e``; the magnitude without squaring (no overflow)."""
 
-    Every inner loop runs over the frequencies of a block: that is what the compiler vectorises.
+
+@overload(_store_scaled)
+def _store_scaled_by_dtype(out, d, j, col, hr, hi, e):
+    if isinstance(out.dtype, nb.types.Complex):
+
+        def store_complex(out, d, j, col, hr, hi, e):
+            out[d, j, col] = complex(math.ldexp(hr, e), math.ldexp(hi, e))
+
+        return store_complex
+
+    def store_magnitude(out, d, j, col, hr, hi, e):
+        out[d, j, col] = math.ldexp(math.hypot(hr, hi), e)
+
+    return store_magnitude
+
+
+@nb.njit(cache=True)
+def _rescale(e, a, xr, xi, yr, yi):
+    """Bring the pair (x, y), largest part ``a``, into [2^-SHIFT, 2^SHIFT]: new values, exponent."""
+    if a > BIG:
+        return e + SHIFT, xr * TINY, xi * TINY, yr * TINY, yi * TINY
+    if a < TINY and a > 0.0:
+        return e - SHIFT, xr * BIG, xi * BIG, yr * BIG, yi * BIG
+    return e, xr, xi, yr, yi
+
+
+@nb.njit(cache=True)
+def _point_scaled(md, kd, td, wj, power, surface, out, d, j, Wr, Wi, We):
+    """One frequency of one design with exponent tracking (any chain length, any frequency)."""
+    n = md.shape[0]
+    yr, yi = 1.0, 0.0
+    gr, gi = wj * wj * md[n - 1], 0.0
+    e = 0
+    for i in range(n - 1, -1, -1):
+        Wr[i], Wi[i], We[i] = yr, yi, e
+        zi = wj * td[i]
+        ki = kd[i]
+        nyr = yr - zi * yi - ki * gr
+        nyi = yi + zi * yr - ki * gi
+        s = wj * wj * md[i - 1] if i > 0 else 0.0
+        gr, gi = gr - zi * gi + s * nyr, gi + zi * gr + s * nyi
+        yr, yi = nyr, nyi
+        a = max(max(abs(yr), abs(yi)), max(abs(gr), abs(gi)))
+        e, yr, yi, gr, gi = _rescale(e, a, yr, yi, gr, gi)
+    # the base: normalise Yt_{-1} alone so its squared modulus is a normal number
+    a = max(abs(yr), abs(yi))
+    if a > 0.0 and (a > 2.0**200 or a < 2.0**-200):
+        fe = math.frexp(a)[1]
+        yr, yi, e = math.ldexp(yr, -fe), math.ldexp(yi, -fe), e + fe
+    inv = 1.0 / (yr * yr + yi * yi)
+    cr, ci = _power_factor(wj, power)
+    pr = (cr * yr + ci * yi) * inv
+    pi = (ci * yr - cr * yi) * inv
+    ep = -e
+    for i in range(n):
+        zi = wj * td[i]
+        pr, pi = pr - pi * zi, pi + pr * zi
+        a = max(abs(pr), abs(pi))
+        ep, pr, pi, _, _ = _rescale(ep, a, pr, pi, 0.0, 0.0)
+        if not surface:
+            qr, qi = Wr[i], Wi[i]
+            _store_scaled(out, d, j, i, pr * qr - pi * qi, pr * qi + pi * qr, ep + We[i])
+    if surface:
+        _store_scaled(out, d, j, 0, pr, pi, ep)
+
+
+@nb.njit(cache=True, nogil=True)
+def response(m, kinv, tau, w, power, surface, out, d0, d1):
+    """Fill ``out[d0:d1]`` (designs, nf, n or 1) with ``(j w)^power Y_i / Y_0``, or its magnitude.
+
+    ``m``, ``kinv = 1/k``, ``tau = b/k`` have shape (designs, n); ``w`` (nf,) [rad/s]. A complex
+    ``out`` receives the response, a real one its magnitude (one compiled version per dtype).
+    Work arrays are allocated once per call; every write to ``out`` is contiguous.
     """
     n = m.shape[1]
     nf = w.shape[0]
-    Yr = np.empty((n + 1, BLOCK))
+    Yr = np.empty((n + 1, BLOCK))  # row i + 1: scaled amplitude of mass i (row 0: the base)
     Yi = np.empty((n + 1, BLOCK))
     Gr = np.empty(BLOCK)
     Gi = np.empty(BLOCK)
     Pr = np.empty(BLOCK)
     Pi = np.empty(BLOCK)
-    for j0 in range(0, nf, BLOCK):
-        nb_ = min(BLOCK, nf - j0)
-        _block_state(m[d], kinv[d], tau[d], w, j0, nb_, Yr, Yi, Gr, Gi)
-        for jj in range(nb_):  # P = (j w)^power / Yt_base
-            yr = Yr[0, jj]
-            yi = Yi[0, jj]
-            inv = 1.0 / (yr * yr + yi * yi)
-            cr, ci = _power_factor(w[j0 + jj], power)
-            Pr[jj] = (cr * yr + ci * yi) * inv
-            Pi[jj] = (ci * yr - cr * yi) * inv
-        for i in range(n):  # P times zt_0 .. zt_i, then H_i = P Yt_i
-            ti = tau[d, i]
-            col = 0 if surface else i
+    ok = np.empty(BLOCK, np.bool_)
+    Wr = np.empty(n)  # per-frequency work of the scaled path
+    Wi = np.empty(n)
+    We = np.empty(n, np.int64)
+    for d in range(d0, d1):
+        md, kd, td = m[d], kinv[d], tau[d]
+        for j0 in range(0, nf, BLOCK):
+            nb_ = min(BLOCK, nf - j0)
             for jj in range(nb_):
-                zi = w[j0 + jj] * ti
-                pr = Pr[jj] - Pi[jj] * zi
-                pi = Pi[jj] + Pr[jj] * zi
-                Pr[jj] = pr
-                Pi[jj] = pi
-                if not surface or i == n - 1:
-                    qr = Yr[i + 1, jj]
-                    qi = Yi[i + 1, jj]
-                    _store(out, d, j0 + jj, col, pr * qr - pi * qi, pr * qi + pi * qr)
+                wj = w[j0 + jj]
+                Yr[n, jj] = 1.0
+                Yi[n, jj] = 0.0
+                Gr[jj] = wj * wj * md[n - 1]
+                Gi[jj] = 0.0
+            for i in range(n - 1, -1, -1):  # march down, vectorised over the block
+                ki = kd[i]
+                ti = td[i]
+                mb = md[i - 1] if i > 0 else 0.0
+                for jj in range(nb_):
+                    wj = w[j0 + jj]
+                    zi = wj * ti
+                    yr = Yr[i + 1, jj]
+                    yi = Yi[i + 1, jj]
+                    gr = Gr[jj]
+                    gi = Gi[jj]
+                    nyr = yr - zi * yi - ki * gr
+                    nyi = yi + zi * yr - ki * gi
+                    Yr[i, jj] = nyr
+                    Yi[i, jj] = nyi
+                    s = wj * wj * mb
+                    Gr[jj] = gr - zi * gi + s * nyr
+                    Gi[jj] = gi + zi * gr + s * nyi
+            for jj in range(nb_):  # P = (j w)^power / Yt_base; the base in range?
+                yr = Yr[0, jj]
+                yi = Yi[0, jj]
+                q = yr * yr + yi * yi
+                a = abs(yr) + abs(yi) + abs(Gr[jj]) + abs(Gi[jj])
+                ok[jj] = a < BIG and q > TINY  # False for inf and NaN too
+                inv = 1.0 / q
+                cr, ci = _power_factor(w[j0 + jj], power)
+                Pr[jj] = (cr * yr + ci * yi) * inv
+                Pi[jj] = (ci * yr - cr * yi) * inv
+            for i in range(n):  # P times zt_0 .. zt_i; row i + 1 becomes H_i = P Yt_i
+                ti = td[i]
+                for jj in range(nb_):
+                    zi = w[j0 + jj] * ti
+                    pr = Pr[jj] - Pi[jj] * zi
+                    pi = Pi[jj] + Pr[jj] * zi
+                    Pr[jj] = pr
+                    Pi[jj] = pi
+                    if not surface:
+                        qr = Yr[i + 1, jj]
+                        qi = Yi[i + 1, jj]
+                        Yr[i + 1, jj] = pr * qr - pi * qi
+                        Yi[i + 1, jj] = pr * qi + pi * qr
+            for jj in range(nb_):  # contiguous writes: out[d, j0 + jj, :]
+                j = j0 + jj
+                if not (ok[jj] and abs(Pr[jj]) + abs(Pi[jj]) < BIG):
+                    _point_scaled(md, kd, td, w[j], power, surface, out, d, j, Wr, Wi, We)
+                elif surface:
+                    _store(out, d, j, 0, Pr[jj], Pi[jj])
+                else:
+                    for i in range(n):
+                        _store(out, d, j, i, Yr[i + 1, jj], Yi[i + 1, jj])
 
 
-@nb.njit(cache=True, parallel=True)
-def response(m, kinv, tau, w, power, surface, out):
-    """Fill ``out`` (designs, nf, n or 1) with ``(j w)^power Y_i / Y_0``, or its magnitude.
-
-    ``m``, ``kinv = 1/k``, ``tau = b/k`` have shape (designs, n); ``w`` (nf,) [rad/s].
-    A complex ``out`` receives the response, a real one its magnitude (one compiled
-    version per dtype). Designs run in parallel threads.
-    """
-    for d in nb.prange(m.shape[0]):
-        _response_design(d, m, kinv, tau, w, power, surface, out)
+# --- the first resonance --------------------------------------------------------------------
 
 
 @nb.njit(cache=True)
-def response_serial(m, kinv, tau, w, power, surface, out):
-    """:func:`response` in the calling thread (small problems: no thread wake-up latency)."""
-    for d in range(m.shape[0]):
-        _response_design(d, m, kinv, tau, w, power, surface, out)
+def first_natural_frequency(md, kd):
+    """Lowest undamped natural frequency [Hz] of one chain (masses ``md``, ``kd = 1/k``).
+
+    Newton's method on the characteristic polynomial of ``M^-1/2 C M^-1/2`` (symmetric
+    tridiagonal), evaluated through its Sturm pivots ``q_i`` (no overflow at any length),
+    started below the lowest eigenvalue at ``1 / trace(C^-1 M)`` (``trace`` of the inverse >= 1 /
+    lowest eigenvalue; ``(C^-1)_ii = sum_{l <= i} 1/k_l`` for a chain on its base). From below,
+    Newton's steps on a polynomial with real roots never overshoot the lowest root, so the
+    iteration rises monotonically to it.
+    """
+    n = md.shape[0]
+    flex = 0.0
+    tr = 0.0
+    for i in range(n):
+        flex += kd[i]
+        tr += md[i] * flex
+    x = 1.0 / tr
+    for _ in range(100):
+        # q_i = a_i - x - e_{i-1}^2 / q_{i-1};  a_i = (k_i + k_{i+1}) / m_i, e_i^2 = k_{i+1}^2 / (m_i m_{i+1})
+        q = 0.0
+        dq = 0.0
+        s = 0.0  # sum of q_i' / q_i = p'(x) / p(x)
+        for i in range(n):
+            ki = 1.0 / kd[i]
+            kup = 1.0 / kd[i + 1] if i + 1 < n else 0.0
+            a = (ki + kup) / md[i]
+            if i == 0:
+                nq = a - x
+                ndq = -1.0
+            else:
+                e2 = ki * ki / (md[i] * md[i - 1])
+                nq = a - x - e2 / q
+                ndq = -1.0 + e2 * dq / (q * q)
+            if not nq > 0.0:  # x reached the lowest eigenvalue (rounding): done
+                return math.sqrt(x) / (2.0 * math.pi)
+            q, dq = nq, ndq
+            s += dq / q
+        step = -1.0 / s  # Newton: x - p / p' (> 0 below the lowest eigenvalue)
+        x += step
+        if not step > 1e-15 * x:
+            break
+    return math.sqrt(x) / (2.0 * math.pi)
 
 
-@nb.njit(cache=True, inline="always")
-def _surface_gain(m, kinv, tau, f):
-    """|Y_top / Y_0| of one design at one frequency ``f`` [Hz]."""
-    n = m.shape[0]
+@nb.njit(cache=True)
+def _surface_gain2(md, kd, td, f):
+    """|Y_top / Y_0|^2 of one design at ``f`` [Hz] (scaled: finite at any chain length)."""
+    n = md.shape[0]
     w = 2.0 * math.pi * f
     s = w * w
     yr, yi = 1.0, 0.0
-    gr, gi = s * m[n - 1], 0.0
-    pr, pi = 1.0, 0.0
+    gr, gi = s * md[n - 1], 0.0
+    p = 1.0  # |prod zt|^2
+    e = 0
+    ep = 0
     for i in range(n - 1, -1, -1):
-        zi = w * tau[i]
-        nyr = yr - zi * yi - kinv[i] * gr
-        nyi = yi + zi * yr - kinv[i] * gi
-        if i > 0:
-            sm = s * m[i - 1]
-            gr, gi = gr - zi * gi + sm * nyr, gi + zi * gr + sm * nyi
+        zi = w * td[i]
+        nyr = yr - zi * yi - kd[i] * gr
+        nyi = yi + zi * yr - kd[i] * gi
+        sm = s * md[i - 1] if i > 0 else 0.0
+        gr, gi = gr - zi * gi + sm * nyr, gi + zi * gr + sm * nyi
         yr, yi = nyr, nyi
-        pr, pi = pr - pi * zi, pi + pr * zi
-    return math.sqrt((pr * pr + pi * pi) / (yr * yr + yi * yi))
+        p *= 1.0 + zi * zi
+        a = max(max(abs(yr), abs(yi)), max(abs(gr), abs(gi)))
+        if a > BIG or a < TINY:
+            e, yr, yi, gr, gi = _rescale(e, a, yr, yi, gr, gi)
+        if p > BIG:
+            p *= TINY
+            ep += SHIFT
+    return math.ldexp(p / (yr * yr + yi * yi), ep - 2 * e)
 
 
 @nb.njit(cache=True)
-def _first_peak_design(d, m, kinv, tau, f1, scan, tol, fr, peak):
-    """One design ``d`` of :func:`first_peak`."""
-    ratio = (math.sqrt(5.0) - 1.0) / 2.0
-    md, kd, td = m[d], kinv[d], tau[d]
-    g0 = _surface_gain(md, kd, td, f1[d] * scan[0])
-    g1 = _surface_gain(md, kd, td, f1[d] * scan[1])
-    j = -1
-    for p in range(2, scan.shape[0]):
-        g2 = _surface_gain(md, kd, td, f1[d] * scan[p])
-        if g1 > g0 and not g2 > g1:  # diff rises into p-1 and does not rise out of it
-            j = p - 1
-            break
-        g0, g1 = g1, g2
-    if j < 0:
-        fr[d] = np.nan
-        peak[d] = np.nan
-        return
-    lo = f1[d] * scan[j - 1]
-    hi = f1[d] * scan[j + 1]
-    n_iter = max(int(math.ceil(math.log(tol / (hi - lo)) / math.log(ratio))) + 1, 1)
-    x1 = hi - ratio * (hi - lo)
-    x2 = lo + ratio * (hi - lo)
-    ga = _surface_gain(md, kd, td, x1)
-    gb = _surface_gain(md, kd, td, x2)
-    for _ in range(n_iter):
-        if ga > gb:  # the maximum lies in [lo, x2]
-            hi, x2, gb = x2, x1, ga
-            x1 = hi - ratio * (hi - lo)
-            ga = _surface_gain(md, kd, td, x1)
-        else:  # it lies in [x1, hi]
-            lo, x1, ga = x1, x2, gb
-            x2 = lo + ratio * (hi - lo)
-            gb = _surface_gain(md, kd, td, x2)
-    fr[d] = 0.5 * (lo + hi)
-    peak[d] = _surface_gain(md, kd, td, fr[d])
+def _bracket(md, kd, td, f1, scan):
+    """Three frequencies ``lo < mid < hi`` with the gain largest at ``mid``: the first peak.
 
-
-@nb.njit(cache=True, parallel=True)
-def first_peak(m, kinv, tau, f1, scan, tol, fr, peak):
-    """First local maximum of |Y_top / Y_0| per design: scan ``f1[d] * scan``, golden section.
-
-    Writes the peak frequency [Hz] (bracket midpoint, bracket narrower than ``tol``) and the
-    gain there into ``fr`` and ``peak``; NaN where the scan finds no interior maximum.
+    The scan runs up ``f1 * scan`` (the caller's window). If the gain already falls at the
+    window's start, it first steps down by the scan's ratio (the gain rises from 1 at 0 Hz, so
+    a peak lies below); if it still rises at the window's end, it goes on up by the same ratio
+    (the gain tends to 0). So every chain with positive parameters has a bracket.
     """
-    for d in nb.prange(m.shape[0]):
-        _first_peak_design(d, m, kinv, tau, f1, scan, tol, fr, peak)
+    points = scan.shape[0]
+    fa = f1 * scan[0]
+    fb = f1 * scan[1]
+    ga = _surface_gain2(md, kd, td, fa)
+    gb = _surface_gain2(md, kd, td, fb)
+    if not gb > ga:  # falling at the start: step down until the gain below is lower
+        down = scan[0] / scan[1]
+        fl_ = fa
+        for _ in range(100000):
+            fl_ = fa * down
+            gl = _surface_gain2(md, kd, td, fl_)
+            if not (gl > ga and fl_ > 0.0):
+                break
+            fb, fa, ga = fa, fl_, gl
+        return fl_, fa, fb
+    up = scan[points - 1] / scan[points - 2]
+    fc = fb
+    for p in range(2, points + 100000):
+        fc = f1 * scan[p] if p < points else fb * up
+        gc = _surface_gain2(md, kd, td, fc)
+        if not gc > gb:
+            break
+        fa, fb, gb = fb, fc, gc
+    return fa, fb, fc
 
 
-@nb.njit(cache=True)
-def first_peak_serial(m, kinv, tau, f1, scan, tol, fr, peak):
-    """:func:`first_peak` in the calling thread (few designs)."""
-    for d in range(m.shape[0]):
-        _first_peak_design(d, m, kinv, tau, f1, scan, tol, fr, peak)
+@nb.njit(cache=True, nogil=True)
+def first_peak(m, kinv, tau, scan, tol, fr, peak, f1, d0, d1):
+    """First local maximum of |Y_top / Y_0| per design ``d0:d1``: scan, then golden section.
+
+    The scan is ``f1 * scan`` (extended beyond it where needed, see :func:`_bracket`) with
+    ``f1`` the first natural frequency computed here; writes the peak frequency [Hz] (bracket
+    midpoint, bracket narrower than ``tol``), the gain there and ``f1`` into ``fr``, ``peak``,
+    ``f1``.
+    """
+    golden = (math.sqrt(5.0) - 1.0) / 2.0
+    for d in range(d0, d1):
+        md, kd, td = m[d], kinv[d], tau[d]
+        f1[d] = first_natural_frequency(md, kd)
+        lo, _, hi = _bracket(md, kd, td, f1[d], scan)
+        x1 = hi - golden * (hi - lo)
+        x2 = lo + golden * (hi - lo)
+        ga = _surface_gain2(md, kd, td, x1)
+        gb = _surface_gain2(md, kd, td, x2)
+        for _ in range(400):
+            if not (hi - lo >= tol and x1 < x2):
+                break
+            if ga > gb:  # the maximum lies in [lo, x2]
+                hi, x2, gb = x2, x1, ga
+                x1 = hi - golden * (hi - lo)
+                ga = _surface_gain2(md, kd, td, x1)
+            else:  # it lies in [x1, hi]
+                lo, x1, ga = x1, x2, gb
+                x2 = lo + golden * (hi - lo)
+                gb = _surface_gain2(md, kd, td, x2)
+        fr[d] = 0.5 * (lo + hi)
+        peak[d] = math.sqrt(_surface_gain2(md, kd, td, fr[d]))

@@ -143,8 +143,7 @@ def transmissibility(
     power = _QUANTITY_POWER[quantity]
     if kern is not None:
         m, kinv, tau = _flat_chain(floor)
-        parallel = m.size * w.size >= kern.PARALLEL_MIN_WORK
-        (kern.response if parallel else kern.response_serial)(m, kinv, tau, w, power, surface, view)
+        kern.run(kern.response, m.shape[0], m.size * w.size, m, kinv, tau, w, power, surface, view)
         return out
     n = floor.n
     m, k, b = (np.reshape(a, (-1, 1, n)) for a in (floor.masses, floor.stiffness, floor.damping))
@@ -236,14 +235,29 @@ def resonance(
 
     A log-spaced scan of ``points`` frequencies over ``window`` times the first undamped natural
     frequency brackets the first local maximum (heavy damping moves the peak far below it);
-    a golden-section search then locates it to ``tol`` [Hz]. With the numba engine each design
-    runs its own scan and search in compiled code (parallel over designs, no grid-sized
-    temporaries); the numpy engine runs them vectorised over the grid.
+    a golden-section search then locates it to ``tol`` [Hz]. Where the gain already falls at
+    the window's start, the scan steps down by its own ratio until it rises (the gain rises
+    from 1 at 0 Hz, so a peak lies below); where it still rises at the window's end, it goes
+    on up (the gain tends to 0 at high frequency). So every chain with positive parameters
+    has a result. With the numba engine each design computes its first natural frequency,
+    scan and search in compiled code (threads over designs, no grid-sized temporaries); the
+    numpy engine runs them vectorised over the grid (``eigvalsh`` for the natural frequency).
+
+    Parameters
+    ----------
+    floor : Floor
+    tol : float
+        Width [Hz] of the final bracket around the peak.
+    window : (float, float)
+        The scan's range as multiples of the first undamped natural frequency [-].
+    points : int
+        Frequencies of the scan over ``window``.
+    engine : {"auto", "numba", "numpy"}
 
     Returns
     -------
     fr : ndarray of ``floor.shape``
-        Frequency of the peak [Hz] (NaN where the scan finds no interior peak).
+        Frequency of the peak [Hz].
     peak : ndarray of ``floor.shape``
         |Y_top / Y_0| at ``fr`` [-].
 
@@ -262,23 +276,38 @@ def resonance(
             "and at least 3 points"
         )
     kern = _kernels(engine)
-    f1 = modes_first_frequency(floor)
     scan = np.geomspace(window[0], window[1], int(points))
     if kern is not None:
         m, kinv, tau = _flat_chain(floor)
-        fr, peak = np.empty(m.shape[0]), np.empty(m.shape[0])
-        parallel = m.size * scan.size >= kern.PARALLEL_MIN_WORK
-        run = kern.first_peak if parallel else kern.first_peak_serial
-        run(m, kinv, tau, f1.reshape(-1), scan, float(tol), fr, peak)
+        fr, peak, f1 = (np.empty(m.shape[0]) for _ in range(3))
+        args = (m, kinv, tau, scan, float(tol), fr, peak, f1)
+        kern.run(kern.first_peak, m.shape[0], m.size * scan.size, *args)
         return fr.reshape(floor.shape), peak.reshape(floor.shape)
+    f1 = modes_first_frequency(floor)
     grid = f1[..., None] * scan
     gain = _surface_gain(floor, grid)
     rising = np.diff(gain, axis=-1) > 0
-    is_peak = rising[..., :-1] & ~rising[..., 1:]
-    found = is_peak.any(axis=-1)
-    j = np.argmax(is_peak, axis=-1) + 1  # index of the first local maximum
-    lo = np.take_along_axis(grid, (j - 1)[..., None], axis=-1)[..., 0]
+    falling = ~rising
+    falling[..., -1] = True  # stand-in for "still rising at the window's end", fixed below
+    j = np.argmax(
+        falling, axis=-1
+    )  # the first local maximum of the scan, for designs rising at its start
+    lo = np.take_along_axis(grid, np.maximum(j - 1, 0)[..., None], axis=-1)[..., 0]
     hi = np.take_along_axis(grid, (j + 1)[..., None], axis=-1)[..., 0]
+    # as the kernels do: falling at the start -> step down; rising at the end -> go on up
+    m_, k_, b_ = (
+        np.reshape(a, (-1, floor.n)) for a in (floor.masses, floor.stiffness, floor.damping)
+    )
+    flat = grid.reshape(-1, scan.size)
+    lo, hi = lo.reshape(-1), hi.reshape(-1)
+    for sel, fa, fb, factor in (
+        (~rising[..., 0].reshape(-1), flat[:, 1], flat[:, 0], scan[0] / scan[1]),
+        (rising.all(axis=-1).reshape(-1), flat[:, -2], flat[:, -1], scan[-1] / scan[-2]),
+    ):
+        if sel.any():
+            a, b_lo = _walk(m_[sel], k_[sel], b_[sel], fa[sel], fb[sel], factor)
+            lo[sel], hi[sel] = np.minimum(a, b_lo), np.maximum(a, b_lo)
+    lo, hi = lo.reshape(floor.shape), hi.reshape(floor.shape)
     ratio = (np.sqrt(5) - 1) / 2
     n_iter = int(np.ceil(np.log(tol / np.max(hi - lo)) / np.log(ratio))) + 1
     x1, x2 = hi - ratio * (hi - lo), lo + ratio * (hi - lo)
@@ -295,9 +324,36 @@ def resonance(
         )
         g_new = _surface_gain(floor, np.where(left, x1, x2)[..., None])[..., 0]
         g1, g2 = np.where(left, g_new, g2), np.where(left, g1, g_new)
-    fr = np.where(found, 0.5 * (lo + hi), np.nan)
-    peak = np.where(found, _surface_gain(floor, np.nan_to_num(fr)[..., None])[..., 0], np.nan)
+    fr = 0.5 * (lo + hi)
+    peak = _surface_gain(floor, fr[..., None])[..., 0]
     return fr, peak
+
+
+def _walk(m, k, b, prev, cur, factor):
+    """Step ``cur`` by ``factor`` while the gain rises (flat designs): the bracket's two ends.
+
+    ``prev`` is the neighbour the walk comes from (gain not above ``cur``'s); returns ``prev``
+    and ``next`` around the last ``cur``, the local maximum of the walk.
+    """
+
+    def gain(idx, f):
+        r = chain_ratios(m[idx], k[idx], b[idx], 2 * np.pi * f)
+        return np.abs(np.prod(r, axis=-1))
+
+    prev, cur = prev.copy(), cur.copy()
+    nxt = cur * factor
+    todo = np.arange(cur.size)
+    g_cur = gain(todo, cur)
+    for _ in range(100000):
+        if todo.size == 0:
+            break
+        g_next = gain(todo, nxt[todo])
+        going = (g_next > g_cur) & (nxt[todo] > 0)
+        moving = todo[going]
+        prev[moving], cur[moving] = cur[moving], nxt[moving]
+        nxt[moving] = cur[moving] * factor
+        g_cur, todo = g_next[going], moving
+    return prev, nxt
 
 
 def modes_first_frequency(floor: Floor) -> np.ndarray:

@@ -84,8 +84,8 @@ def test_parallel_and_serial_kernels_agree_exactly():
     a = np.empty((300, 600, 4), complex)
     b = np.empty_like(a)
     assert m.size * w.size >= kernels.PARALLEL_MIN_WORK
-    kernels.response(m, kinv, tau, w, 0, False, a)
-    kernels.response_serial(m, kinv, tau, w, 0, False, b)
+    kernels.run(kernels.response, 300, m.size * w.size, m, kinv, tau, w, 0, False, a)
+    kernels.response(m, kinv, tau, w, 0, False, b, 0, 300)  # one thread, one call
     np.testing.assert_array_equal(a, b)
 
 
@@ -181,16 +181,193 @@ def test_resonance_parallel_grid_and_no_peak():
     np.testing.assert_allclose(tight, ref, rtol=2e-7, atol=1e-9)
     np.testing.assert_allclose(tight_peak, ref_peak, rtol=1e-10)
     fr, peak = fl.resonance(floor, tol=1e-3)
-    found = ~np.isnan(ref)
-    assert found.mean() > 0.9 and np.array_equal(np.isnan(fr), ~found)
-    assert np.all(np.abs(fr - ref)[found] <= 1e-3)
-    assert np.all(peak[found] <= ref_peak[found] * (1 + 1e-9))
-    # very heavy damping puts the peak at 0.02 f1, below this scan window: the gain only falls
-    # across it, there is no interior peak -> NaN in both engines
-    heavy = fl.chain([100.0], [1e5], [1e7])
-    for engine in ENGINES:
-        fr, peak = fl.resonance(heavy, window=(0.5, 2.0), engine=engine)
-        assert np.isnan(fr) and np.isnan(peak)
+    assert np.all(np.abs(fr - ref) <= 1e-3)
+    assert np.all(peak <= ref_peak * (1 + 1e-9))
+    assert np.all(np.isfinite(fr)) and np.all(np.isfinite(peak))
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+@pytest.mark.parametrize("window", [(0.5, 2.0), (1e-3, 0.1)])
+def test_resonance_outside_the_scan_window_is_found(engine, window):
+    # heavy damping (zeta = 15.8): the peak of a single mass on a spring-damper lies at 0.21 fn,
+    # below the first window (the gain only falls across it) and above the second (it only
+    # rises). Closed form (base excitation): r^2 = (sqrt(1 + 8 zeta^2) - 1) / (4 zeta^2), r = f/fn.
+    # The peak is 0.2 % high and flat: double precision places it to ~sqrt(eps / 2e-3) fr =
+    # 5e-7 Hz; with the bracket (tol = 1e-6 Hz) the result is within 2e-6 Hz.
+    m, k, b = 100.0, 1e5, 1e5
+    zeta = b / (2 * np.sqrt(k * m))
+    fn = np.sqrt(k / m) / (2 * np.pi)
+    want = fn * np.sqrt((np.sqrt(1 + 8 * zeta**2) - 1) / (4 * zeta**2))
+    fr, peak = fl.resonance(fl.chain([m], [k], [b]), tol=1e-6, window=window, engine=engine)
+    assert abs(fr - want) < 2e-6
+    w = 2 * np.pi * want
+    assert peak == pytest.approx(
+        np.sqrt((k**2 + (w * b) ** 2) / ((k - w * w * m) ** 2 + (w * b) ** 2))
+    )
+
+
+@needs_numba
+@pytest.mark.parametrize("n", [1, 2, 5, 12, 500])
+def test_first_natural_frequency_in_the_kernel(n):
+    # against the eigenvalues of M^-1/2 C M^-1/2: mpmath at 30 digits (n <= 12; rtol 1e-11, the
+    # Sturm pivots carry ~n eps relative error), else numpy's eigvalsh within its own error
+    # bound (Weyl: absolute eps ||T|| per eigenvalue, so relative eps lam_max / lam_1, x 100)
+    import mpmath as mp
+
+    floor = random_chain((5,), n, seed=100 + n)
+    m, kinv, _ = fl.response._flat_chain(floor)
+    for d in range(5):
+        got = kernels.first_natural_frequency(m[d], kinv[d])
+        M, K = floor.masses[d], floor.stiffness[d]
+        if n <= 12:
+            mp.mp.dps = 30
+            T = mp.matrix(n, n)
+            for i in range(n):
+                T[i, i] = (mp.mpf(K[i]) + (mp.mpf(K[i + 1]) if i + 1 < n else 0)) / M[i]
+                if i + 1 < n:
+                    T[i, i + 1] = T[i + 1, i] = -mp.mpf(K[i + 1]) / mp.sqrt(mp.mpf(M[i]) * M[i + 1])
+            want = float(mp.sqrt(min(mp.eigsy(T, eigvals_only=True))) / (2 * mp.pi))
+            assert got == pytest.approx(want, rel=1e-11)
+        else:
+            _, _, C, _, _ = fl.model.chain_matrices(floor[d])
+            lam = np.linalg.eigvalsh(C / np.sqrt(M[:, None] * M[None, :]))
+            want = np.sqrt(lam[0]) / (2 * np.pi)
+            bound = 100 * np.finfo(float).eps * lam[-1] / lam[0]  # relative, on lam_1
+            assert got == pytest.approx(want, rel=bound / 2)
+
+
+def _brute_first_peak(floor, f1, tol):
+    """First local maximum of |Y_top/Y_0| by nested grid scans: a geometric grid of 1500 points
+    over [1e-3, 3] f1 (and 3000 over [2.9, 3e4] f1 where the gain still rises), then 21-point
+    linear grids over the two cells around the best point until they are narrower than
+    ``tol`` [Hz]. No golden section, no kernel."""
+    m, k, b = floor.masses, floor.stiffness, floor.damping
+
+    def gain(rows, f):  # f: (rows, points)
+        r = fl.response.chain_ratios(
+            m[rows, None, :], k[rows, None, :], b[rows, None, :], 2 * np.pi * f
+        )
+        return np.abs(np.prod(r, axis=-1))
+
+    rows = np.arange(len(f1))
+    lo, hi = np.empty(len(f1)), np.empty(len(f1))
+    todo = rows
+    for span, points in (((1e-3, 3.0), 1500), ((2.9, 3e4), 3000)):  # overlapping
+        grid = f1[todo, None] * np.geomspace(*span, points)
+        falling = np.diff(gain(todo, grid), axis=-1) <= 0
+        j = np.argmax(falling, axis=-1)  # first point the gain does not rise out of
+        done = falling.any(axis=-1)
+        assert np.all(j[done] > 0), "the gain falls at the grid's start: extend it down"
+        i = np.arange(len(todo))[done]
+        lo[todo[done]], hi[todo[done]] = grid[i, j[done] - 1], grid[i, j[done] + 1]
+        todo = todo[~done]
+    assert todo.size == 0
+    while np.max(hi - lo) > tol:
+        grid = lo[:, None] + (hi - lo)[:, None] * np.linspace(0, 1, 21)
+        i = np.clip(np.argmax(gain(rows, grid), axis=-1), 1, 19)
+        lo, hi = grid[rows, i - 1], grid[rows, i + 1]
+    return 0.5 * (lo + hi)
+
+
+@pytest.fixture(scope="module")
+def wide_designs():
+    """1e4 random designs over wide ranges with their brute-force first peaks [Hz]."""
+    # chains of 1 to 8 masses: m 1-1e3 kg, k 1e3-1e8 N/m, b 0.1-1e5 N s/m (log-uniform;
+    # damping ratios from 1e-6 to 1e3)
+    rng = np.random.default_rng(2026)
+    out = []
+    for n in (1, 2, 4, 8):
+        shape = (2500, n)
+        floor = fl.chain(
+            10 ** rng.uniform(0, 3, shape),
+            10 ** rng.uniform(3, 8, shape),
+            10 ** rng.uniform(-1, 5, shape),
+        )
+        want = np.empty(2500)
+        f1 = fl.response.modes_first_frequency(floor)
+        for c in range(0, 2500, 250):
+            sl = slice(c, c + 250)
+            want[sl] = _brute_first_peak(floor[sl], f1[sl], 1e-4)
+        out.append((floor, want))
+    return out
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+def test_resonance_of_random_designs_over_wide_ranges(engine, wide_designs):
+    # tolerance 2e-4 Hz: the kernel's bracket (tol = 1e-4 Hz) plus the brute force's final
+    # grid cell (1e-4 Hz). Some first peaks lie far above the default window (a heavily damped
+    # link turns rigid: the peak of the stiffer remaining chain), none below it.
+    for floor, want in wide_designs:
+        fr, peak = fl.resonance(floor, engine=engine)
+        assert np.all(np.isfinite(fr)) and np.all(np.isfinite(peak)) and np.all(peak >= 1)
+        np.testing.assert_allclose(fr, want, rtol=0, atol=2e-4, err_msg=f"n = {floor.n}")
+        # the peak is the gain at fr: a 40-digit reference (the dense solve in double is off by
+        # up to 1e-8 at these sharp peaks, gains up to 5e3); 1e-10 = n eps times that gain, x 10
+        m, k, b = floor.masses, floor.stiffness, floor.damping
+        gain = [float(abs(_thomas_mpmath(m[d], k[d], b[d], fr[d])[-1])) for d in range(20)]
+        np.testing.assert_allclose(peak[:20], gain, rtol=1e-10)
+
+
+def _thomas_mpmath(m, k, b, f, dps=40):
+    """Y_i / Y_0 of one chain at ``f`` [Hz] in mpmath (``dps`` digits): Gaussian elimination of
+    the tridiagonal dynamic stiffness (C + j w B - w^2 M) Y = (k_0 + j w b_0) Y_0 from the base up,
+    then back substitution (the Thomas algorithm, the other direction from the kernels)."""
+    import mpmath as mp
+
+    mp.mp.dps = dps
+    n = len(m)
+    w = 2 * mp.pi * mp.mpf(f)
+    z = [mp.mpf(k[i]) + 1j * w * mp.mpf(b[i]) for i in range(n)]
+    diag = [z[i] + (z[i + 1] if i + 1 < n else 0) - w * w * mp.mpf(m[i]) for i in range(n)]
+    c, d = [mp.mpc(0)] * n, [mp.mpc(0)] * n
+    for i in range(n):
+        den = diag[i] + (z[i] * c[i - 1] if i else 0)  # off-diagonal -z_i: -(-z_i) c_{i-1}
+        c[i] = -z[i + 1] / den if i + 1 < n else 0
+        d[i] = ((z[0] if i == 0 else 0) + (z[i] * d[i - 1] if i else 0)) / den
+    y = [mp.mpc(0)] * n
+    y[-1] = d[-1]
+    for i in range(n - 2, -1, -1):
+        y[i] = d[i] - c[i] * y[i + 1]
+    return y
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+@pytest.mark.parametrize("n", [100, 500])
+def test_long_chains_are_finite_and_match_mpmath(engine, n):
+    # every value finite; within 1e-10 relative of a 40-digit reference wherever the true value
+    # is a normal double with margin (1e-290 < |H| < 1e290); below that, at most 1e-280
+    import mpmath as mp
+
+    rng = np.random.default_rng(n)
+    m, k, b = (
+        10 ** rng.uniform(0.5, 3, n),
+        10 ** rng.uniform(4, 7.5, n),
+        10 ** rng.uniform(0, 3.5, n),
+    )
+    floor = fl.chain(m, k, b)
+    f = np.geomspace(0.01, 1e4, 13)
+    H = fl.transmissibility(floor, f, engine=engine)
+    G = fl.transmissibility(floor, f, magnitude=True, engine=engine)
+    S = fl.transmissibility(floor, f, "acceleration", "surface", engine=engine)
+    assert np.all(np.isfinite(H)) and np.all(np.isfinite(G)) and np.all(np.isfinite(S))
+    tiny = 0
+    for jf in range(0, 13, 2):
+        ref = _thomas_mpmath(m, k, b, f[jf])
+        for i in range(n):
+            a = float(abs(ref[i]))
+            if 1e-290 < a < 1e290:
+                h = complex(H[jf, i])
+                assert float(abs(mp.mpc(h.real, h.imag) - ref[i])) <= 1e-10 * a, (jf, i)
+                assert abs(G[jf, i] - a) <= 1e-10 * a
+            else:
+                tiny += 1
+                assert abs(H[jf, i]) <= 1e-280 and G[jf, i] <= 1e-280
+        top = -((2 * np.pi * f[jf]) ** 2) * ref[-1]  # the surface's acceleration per Y_0
+        if 1e-290 < float(abs(top)) < 1e290:
+            s = complex(S[jf])
+            assert float(abs(mp.mpc(s.real, s.imag) - top)) <= 1e-10 * float(abs(top))
+    # the test reaches the range where an unscaled recursion overflows (|H| < 1e-150)
+    assert np.min(G) < 1e-150 and tiny > 0
 
 
 def test_benchmark_compares_the_same_system():

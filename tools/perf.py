@@ -24,9 +24,9 @@ import tracemalloc
 
 import numpy as np
 
-from .floor import Floor, paper_floor
-from .model import chain_matrices
-from .response import resonance, transmissibility, transmissibility_dense
+from floorlib.floor import Floor, paper_floor
+from floorlib.model import chain_matrices
+from floorlib.response import resonance, transmissibility, transmissibility_dense
 
 
 def design_grid(n_era: int = 100, n_mp: int = 100, variant: int = 2) -> Floor:
