@@ -41,6 +41,7 @@ from numba.extending import overload
 
 BLOCK = 256  # frequencies per block: work arrays of 2 (n + 1) x 256 float64 stay in L1/L2 cache
 PARALLEL_MIN_WORK = 1 << 16  # below this many design-frequency-mass values run in one thread
+SCAN_CHUNK = 16  # resonance scan frequencies evaluated together (vectorised)
 SHIFT = 280  # rescale by 2^-SHIFT when a value passes 2^SHIFT (and up below 2^-SHIFT)
 BIG = 2.0**SHIFT
 TINY = 2.0**-SHIFT
@@ -303,8 +304,77 @@ def first_natural_frequency(md, kd):
     return math.sqrt(x) / (2.0 * math.pi)
 
 
+@nb.njit(cache=True, inline="always")
+def _surface_gain2(md, kd, td, f, scaled):
+    """|Y_top / Y_0|^2 of one design at ``f`` [Hz]; ``scaled``: any chain length.
+
+    Inlined into the scans (a call in their loops costs more than the arithmetic); the caller
+    checks the unscaled result and repeats the design scaled if a value left the safe range.
+    """
+    if scaled:
+        return _surface_gain2_scaled(md, kd, td, f)
+    n = md.shape[0]
+    w = 2.0 * math.pi * f
+    s = w * w
+    yr, yi = 1.0, 0.0
+    gr, gi = s * md[n - 1], 0.0
+    p = 1.0  # |prod zt|^2
+    for i in range(n - 1, -1, -1):
+        zi = w * td[i]
+        nyr = yr - zi * yi - kd[i] * gr
+        nyi = yi + zi * yr - kd[i] * gi
+        if i > 0:
+            sm = s * md[i - 1]
+            gr, gi = gr - zi * gi + sm * nyr, gi + zi * gr + sm * nyi
+        yr, yi = nyr, nyi
+        p *= 1.0 + zi * zi
+    return p / (yr * yr + yi * yi)
+
+
+@nb.njit(cache=True, inline="always")
+def _chunk_gains2(md, kd, td, f1, scan, p, count, work):
+    """Unscaled :func:`_surface_gain2` at ``f1 * scan[p:p + count]`` into ``work[6]``, vectorised
+    over the frequencies (rows 0-5: the state)."""
+    n = md.shape[0]
+    for c in range(count):
+        w = 2.0 * math.pi * (f1 * scan[p + c])
+        work[0, c] = w
+        work[1, c] = 1.0  # Y
+        work[2, c] = 0.0
+        work[3, c] = w * w * md[n - 1]  # G
+        work[4, c] = 0.0
+        work[5, c] = 1.0  # |prod zt|^2
+    for i in range(n - 1, -1, -1):
+        ti = td[i]
+        ki = kd[i]
+        mb = md[i - 1] if i > 0 else 0.0
+        for c in range(count):
+            w = work[0, c]
+            zi = w * ti
+            yr = work[1, c]
+            yi = work[2, c]
+            gr = work[3, c]
+            gi = work[4, c]
+            nyr = yr - zi * yi - ki * gr
+            nyi = yi + zi * yr - ki * gi
+            sm = w * w * mb
+            work[1, c] = nyr
+            work[2, c] = nyi
+            work[3, c] = gr - zi * gi + sm * nyr
+            work[4, c] = gi + zi * gr + sm * nyi
+            work[5, c] *= 1.0 + zi * zi
+    for c in range(count):
+        work[6, c] = work[5, c] / (work[1, c] * work[1, c] + work[2, c] * work[2, c])
+
+
+@nb.njit(cache=True, inline="always")
+def _safe(g):
+    """Whether an unscaled gain is trustworthy (False for 0, inf, NaN and the extremes)."""
+    return g > TINY and g < BIG
+
+
 @nb.njit(cache=True)
-def _surface_gain2(md, kd, td, f):
+def _surface_gain2_scaled(md, kd, td, f):
     """|Y_top / Y_0|^2 of one design at ``f`` [Hz] (scaled: finite at any chain length)."""
     n = md.shape[0]
     w = 2.0 * math.pi * f
@@ -332,68 +402,103 @@ def _surface_gain2(md, kd, td, f):
 
 
 @nb.njit(cache=True)
-def _bracket(md, kd, td, f1, scan):
-    """Three frequencies ``lo < mid < hi`` with the gain largest at ``mid``: the first peak.
+def _first_peak_design(md, kd, td, f1, scan, tol, scaled, work):
+    """(frequency [Hz], gain, all gains safe) of the first peak of one design.
 
-    The scan runs up ``f1 * scan`` (the caller's window). If the gain already falls at the
-    window's start, it first steps down by the scan's ratio (the gain rises from 1 at 0 Hz, so
-    a peak lies below); if it still rises at the window's end, it goes on up by the same ratio
-    (the gain tends to 0). So every chain with positive parameters has a bracket.
+    Bracket: the scan runs up ``f1 * scan`` (the caller's window). If the gain already falls
+    at the window's start, it first steps down by the scan's ratio (the gain rises from 1 at
+    0 Hz, so a peak lies below); if it still rises at the window's end, it goes on up by the
+    same ratio (the gain tends to 0). So every chain with positive parameters has a bracket.
+    Then a golden-section search shrinks it below ``tol``.
     """
     points = scan.shape[0]
     fa = f1 * scan[0]
     fb = f1 * scan[1]
-    ga = _surface_gain2(md, kd, td, fa)
-    gb = _surface_gain2(md, kd, td, fb)
+    ga = _surface_gain2(md, kd, td, fa, scaled)
+    gb = _surface_gain2(md, kd, td, fb, scaled)
+    safe = _safe(ga) and _safe(gb)
     if not gb > ga:  # falling at the start: step down until the gain below is lower
         down = scan[0] / scan[1]
-        fl_ = fa
+        lo, hi = fa, fb
         for _ in range(100000):
-            fl_ = fa * down
-            gl = _surface_gain2(md, kd, td, fl_)
-            if not (gl > ga and fl_ > 0.0):
+            lo = fa * down
+            gl = _surface_gain2(md, kd, td, lo, scaled)
+            safe = safe and _safe(gl)
+            if not (gl > ga and lo > 0.0):
                 break
-            fb, fa, ga = fa, fl_, gl
-        return fl_, fa, fb
-    up = scan[points - 1] / scan[points - 2]
-    fc = fb
-    for p in range(2, points + 100000):
-        fc = f1 * scan[p] if p < points else fb * up
-        gc = _surface_gain2(md, kd, td, fc)
-        if not gc > gb:
+            fb, fa, ga = fa, lo, gl
+        hi = fb
+    else:
+        up = scan[points - 1] / scan[points - 2]
+        lo, hi = fa, fb
+        p = 2
+        found = False
+        while p < points and not scaled:  # the window, SCAN_CHUNK frequencies at a time
+            count = min(SCAN_CHUNK, points - p)
+            _chunk_gains2(md, kd, td, f1, scan, p, count, work)
+            for c in range(count):
+                hi = f1 * scan[p + c]
+                gc = work[6, c]
+                safe = safe and _safe(gc)
+                if not gc > gb:
+                    found = True
+                    break
+                fa, fb, gb = fb, hi, gc
+            if found:
+                break
+            p += count
+        for q in range(p, points + 100000):
+            if found:
+                break
+            hi = f1 * scan[q] if q < points else fb * up
+            gc = _surface_gain2(md, kd, td, hi, scaled)
+            safe = safe and _safe(gc)
+            if not gc > gb:
+                break
+            fa, fb, gb = fb, hi, gc
+        lo = fa
+    golden = (math.sqrt(5.0) - 1.0) / 2.0
+    x1 = hi - golden * (hi - lo)
+    x2 = lo + golden * (hi - lo)
+    ga = _surface_gain2(md, kd, td, x1, scaled)
+    gb = _surface_gain2(md, kd, td, x2, scaled)
+    for _ in range(400):
+        if not (hi - lo >= tol and x1 < x2):
             break
-        fa, fb, gb = fb, fc, gc
-    return fa, fb, fc
+        left = ga > gb
+        if left:  # the maximum lies in [lo, x2]
+            hi, x2, gb = x2, x1, ga
+            x1 = hi - golden * (hi - lo)
+            x = x1
+        else:  # it lies in [x1, hi]
+            lo, x1, ga = x1, x2, gb
+            x2 = lo + golden * (hi - lo)
+            x = x2
+        g = _surface_gain2(md, kd, td, x, scaled)
+        if left:
+            ga = g
+        else:
+            gb = g
+    fr = 0.5 * (lo + hi)
+    g = _surface_gain2(md, kd, td, fr, scaled)
+    return fr, math.sqrt(g), safe and _safe(g)
 
 
 @nb.njit(cache=True, nogil=True)
 def first_peak(m, kinv, tau, scan, tol, fr, peak, f1, d0, d1):
     """First local maximum of |Y_top / Y_0| per design ``d0:d1``: scan, then golden section.
 
-    The scan is ``f1 * scan`` (extended beyond it where needed, see :func:`_bracket`) with
-    ``f1`` the first natural frequency computed here; writes the peak frequency [Hz] (bracket
-    midpoint, bracket narrower than ``tol``), the gain there and ``f1`` into ``fr``, ``peak``,
-    ``f1``.
+    The scan is ``f1 * scan`` (extended beyond it where needed, see :func:`_first_peak_design`)
+    with ``f1`` the first natural frequency computed here; writes the peak frequency [Hz]
+    (bracket midpoint, bracket narrower than ``tol``), the gain there and ``f1`` into ``fr``,
+    ``peak``, ``f1``.
     """
-    golden = (math.sqrt(5.0) - 1.0) / 2.0
+    work = np.empty((7, SCAN_CHUNK))
     for d in range(d0, d1):
         md, kd, td = m[d], kinv[d], tau[d]
         f1[d] = first_natural_frequency(md, kd)
-        lo, _, hi = _bracket(md, kd, td, f1[d], scan)
-        x1 = hi - golden * (hi - lo)
-        x2 = lo + golden * (hi - lo)
-        ga = _surface_gain2(md, kd, td, x1)
-        gb = _surface_gain2(md, kd, td, x2)
-        for _ in range(400):
-            if not (hi - lo >= tol and x1 < x2):
-                break
-            if ga > gb:  # the maximum lies in [lo, x2]
-                hi, x2, gb = x2, x1, ga
-                x1 = hi - golden * (hi - lo)
-                ga = _surface_gain2(md, kd, td, x1)
-            else:  # it lies in [x1, hi]
-                lo, x1, ga = x1, x2, gb
-                x2 = lo + golden * (hi - lo)
-                gb = _surface_gain2(md, kd, td, x2)
-        fr[d] = 0.5 * (lo + hi)
-        peak[d] = math.sqrt(_surface_gain2(md, kd, td, fr[d]))
+        a, g, safe = _first_peak_design(md, kd, td, f1[d], scan, tol, False, work)
+        if not safe:
+            a, g, safe = _first_peak_design(md, kd, td, f1[d], scan, tol, True, work)
+        fr[d] = a
+        peak[d] = g
