@@ -14,8 +14,8 @@ polynomial and numeric (lambdified) versions to check the numeric library
 ``floorlib`` against.
 
 This module is deliberately independent of floorlib: floorlib is numeric and
-never imports it; tests and the derivation notebooks import it with
-``sys.path`` pointing at ``derivation/``.
+never imports it; tests and the derivation notebooks import it from the
+repository root as ``from derivation import lagrange_chain``.
 
 Examples
 --------

@@ -502,3 +502,36 @@ def first_peak(m, kinv, tau, scan, tol, fr, peak, f1, d0, d1):
             a, g, safe = _first_peak_design(md, kd, td, f1[d], scan, tol, True, work)
         fr[d] = a
         peak[d] = g
+
+
+# --- summaries over frequency without the full array ----------------------------------------
+
+
+@nb.njit(cache=True, nogil=True)
+def surface_summaries(m, kinv, tau, w, power, c, inband, peak, arg, band, wrms, d0, d1):
+    """Reductions over frequency of the surface gain ``|(j w)^power Y_top / Y_0|``, designs d0:d1.
+
+    Per design: ``peak`` (max over ``w``), ``arg`` (its index), ``band`` (max where ``inband``)
+    and ``wrms = sqrt(sum_j c_j |Y_top/Y_0|_j^2)`` (the displacement ratio, weights ``c``).
+    The gains of one design at a time live in a work row of ``nf`` values (per call).
+    """
+    nf = w.shape[0]
+    g = np.empty((1, nf, 1))
+    g0 = np.empty((1, nf if power != 0 else 0, 1))
+    for d in range(d0, d1):
+        response(m[d : d + 1], kinv[d : d + 1], tau[d : d + 1], w, power, True, g, 0, 1)
+        if power != 0:
+            response(m[d : d + 1], kinv[d : d + 1], tau[d : d + 1], w, 0, True, g0, 0, 1)
+        best, jbest, bmax, acc = -1.0, -1, -1.0, 0.0
+        for j in range(nf):
+            x = g[0, j, 0]
+            if x > best:
+                best, jbest = x, j
+            if inband[j] and x > bmax:
+                bmax = x
+            y = g0[0, j, 0] if power != 0 else x
+            acc += c[j] * y * y
+        peak[d] = best
+        arg[d] = jbest
+        band[d] = bmax if bmax >= 0.0 else np.nan
+        wrms[d] = math.sqrt(acc)

@@ -8,16 +8,11 @@ agree to 1e-10 relative at many seeded random parameter points; and the comparis
 when floorlib's assembly is perturbed.
 """
 
-import sys
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 import floorlib as fl
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "derivation"))
-import lagrange_chain as lc  # noqa: E402
+from derivation import lagrange_chain as lc
 
 RTOL = 1e-10
 N_POINTS = 25

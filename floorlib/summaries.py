@@ -1,0 +1,170 @@
+"""Summaries of the floor surface's response over frequency, without the full array.
+
+A sweep over many designs rarely needs every design's gain at every frequency: it needs the
+peak, the largest gain in a band, and the ISO 2631-1 weighted r.m.s. acceleration.
+:func:`surface_summaries` computes them per design inside the compiled kernel (numba engine;
+one design's gains at a time per thread) or over chunks of designs (numpy engine), so the
+memory is proportional to the designs, not to designs x frequencies (1e6 designs x 2000
+frequencies would be 119 GiB of complex output). :func:`surface_summaries_dask` runs the same
+on Dask arrays chunked over designs (an optional dependency), for sweeps beyond one machine.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .comfort import weighting
+from .floor import Floor
+from .response import (
+    _QUANTITY_POWER,
+    _check_frequencies,
+    _flat_chain,
+    _kernels,
+    transmissibility,
+)
+
+_NUMPY_CHUNK = 1 << 18  # design-frequency points per numpy chunk
+
+
+@dataclass(frozen=True)
+class Summaries:
+    """Per-design reductions over frequency (arrays of ``floor.shape``)."""
+
+    peak: np.ndarray  # max |H| of the chosen quantity [-, 1/s or 1/s^2]
+    peak_frequency: np.ndarray  # [Hz], the first frequency of f where the peak occurs
+    band_max: np.ndarray  # max |H| over the band (NaN when no frequency of f is in it)
+    weighted_rms: np.ndarray  # [m/s^2], weighted r.m.s. surface acceleration
+
+
+def _weights(f, base_rms, name):
+    """``c_j = (W(f_j) a_j)^2``: the weighting (0 at 0 Hz) times the base's line r.m.s."""
+    a = np.broadcast_to(np.asarray(base_rms, dtype=float), f.shape)
+    if not np.all(np.isfinite(a)) or np.any(a < 0):
+        raise ValueError(
+            f"base_rms = {base_rms!r}: expected finite non-negative r.m.s. accelerations "
+            f"in m/s^2, a scalar or one per frequency ({f.size})"
+        )
+    W = np.zeros(f.shape)
+    pos = f > 0
+    W[pos] = weighting(name, f[pos])
+    return np.ascontiguousarray((W * a) ** 2)
+
+
+def surface_summaries(
+    floor: Floor,
+    f,
+    quantity: str = "displacement",
+    *,
+    band=(0.0, np.inf),
+    base_rms=1.0,
+    weighting_name: str = "Wk",
+    engine: str = "auto",
+) -> Summaries:
+    """Peak, band maximum and weighted r.m.s. of the floor surface's response, per design.
+
+    Parameters
+    ----------
+    floor : Floor
+    f : array_like, shape (nf,)
+        Frequencies [Hz], >= 0 (the lines of the spectrum for the weighted r.m.s.).
+    quantity : {"displacement", "velocity", "acceleration"}
+        What ``peak`` and ``band_max`` measure, as in :func:`floorlib.transmissibility`
+        (``|Y_top/Y_0|`` [-], ``|j w Y_top/Y_0|`` [1/s], ``|w^2 Y_top/Y_0|`` [1/s^2]).
+    band : (float, float)
+        ``band_max`` is the largest gain at the frequencies of ``f`` in ``[band[0], band[1]]``
+        [Hz].
+    base_rms : float or array_like, shape (nf,)
+        R.m.s. acceleration [m/s^2] of the base at each line of ``f``; ``weighted_rms`` is
+        the floor surface's ISO 2631-1 weighted r.m.s. acceleration
+        ``sqrt(sum_j (W(f_j) base_rms_j |Y_top/Y_0|(f_j))^2)`` [m/s^2] (the acceleration ratio
+        equals the displacement ratio; :func:`floorlib.comfort.weighted_rms`).
+    weighting_name : {"Wk", "Wd"}
+        The ISO 2631-1 weighting (:func:`floorlib.comfort.weighting`).
+    engine : {"auto", "numba", "numpy"}
+
+    Returns
+    -------
+    Summaries
+
+    Examples
+    --------
+    >>> import numpy as np, floorlib as fl
+    >>> from floorlib.summaries import surface_summaries
+    >>> s = surface_summaries(fl.chain([100.0], [4.0e5], [400.0]), np.linspace(1, 20, 1901))
+    >>> round(float(s.peak_frequency), 2)  # near sqrt(k/m) / 2 pi = 10.07 Hz
+    10.06
+    """
+    if quantity not in _QUANTITY_POWER:
+        raise ValueError(f"quantity = {quantity!r}: expected one of {list(_QUANTITY_POWER)}")
+    lo, hi = (float(x) for x in band)
+    if not lo <= hi:
+        raise ValueError(f"band = {band!r}: expected (low, high) in Hz with low <= high")
+    kern = _kernels(engine)
+    f = _check_frequencies(f)
+    c = _weights(f, base_rms, weighting_name)
+    inband = (f >= lo) & (f <= hi)
+    power = _QUANTITY_POWER[quantity]
+    nd = int(np.prod(floor.shape))
+    peak, band_max, wrms = np.empty(nd), np.empty(nd), np.empty(nd)
+    arg = np.empty(nd, np.int64)
+    if f.size == 0:
+        raise ValueError("f: expected at least one frequency")
+    if kern is not None:
+        m, kinv, tau = _flat_chain(floor)
+        w = 2 * np.pi * f
+        args = (m, kinv, tau, w, power, c, inband, peak, arg, band_max, wrms)
+        kern.run(kern.surface_summaries, nd, m.size * f.size, *args)
+    else:
+        flat = Floor(
+            *(np.reshape(a, (-1, floor.n)) for a in (floor.masses, floor.stiffness, floor.damping)),
+            floor.mass_names,
+            floor.link_names,
+        )
+        chunk = max(1, _NUMPY_CHUNK // f.size)
+        for d0 in range(0, nd, chunk):
+            sub = flat[d0 : d0 + chunk]
+            g = transmissibility(sub, f, quantity, "surface", magnitude=True, engine="numpy")
+            g0 = (
+                g
+                if power == 0
+                else transmissibility(sub, f, output="surface", magnitude=True, engine="numpy")
+            )
+            part = slice(d0, d0 + chunk)
+            arg[part] = np.argmax(g, axis=-1)
+            peak[part] = np.max(g, axis=-1)
+            band_max[part] = np.max(g[:, inband], axis=-1) if inband.any() else np.nan
+            wrms[part] = np.sqrt(np.sum(c * g0**2, axis=-1))
+    shape = floor.shape
+    return Summaries(
+        peak=peak.reshape(shape),
+        peak_frequency=f[arg].reshape(shape),
+        band_max=band_max.reshape(shape),
+        weighted_rms=wrms.reshape(shape),
+    )
+
+
+def surface_summaries_dask(masses, stiffness, damping, f, quantity="displacement", **kwargs):
+    """:func:`surface_summaries` of a chain given as Dask arrays ``(designs, n)``.
+
+    The arrays are chunked over designs only (one chunk along the chain); every chunk runs
+    :func:`surface_summaries` where Dask schedules it. Returns a dict of 1-D Dask arrays
+    (``peak``, ``peak_frequency``, ``band_max``, ``weighted_rms``), lazily.
+    """
+    import dask.array as da
+
+    arrays = [da.asarray(a) for a in (masses, stiffness, damping)]
+    n = arrays[0].shape[-1]
+    arrays = [a.rechunk({1: n}) for a in arrays]
+    f = np.asarray(f, dtype=float)
+
+    def block(m, k, b, field):
+        from .floor import chain
+
+        return getattr(surface_summaries(chain(m, k, b), f, quantity, **kwargs), field)
+
+    return {
+        field: da.map_blocks(block, *arrays, field, drop_axis=1, dtype=float)
+        for field in ("peak", "peak_frequency", "band_max", "weighted_rms")
+    }
