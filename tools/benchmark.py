@@ -14,7 +14,7 @@ import json
 import os
 import sys
 
-from floorlib import perf
+import perf  # tools/perf.py (this script's directory is on sys.path)
 
 TARGETS = {  # issue 7, on the project's 2-core machine
     "a_seconds": 1.0,
@@ -95,6 +95,35 @@ def report(r: dict) -> list[str]:
     return lines
 
 
+def report_targets(t: dict) -> list[str]:
+    """Issue 14's targets: one line each, the measured ratio, its limit, whether it holds."""
+    m = t["machine"]
+    lines = [
+        f"issue 14 targets ({t['designs']} designs x {t['frequencies']} frequencies x "
+        f"{t['masses']} masses; resonance on {t['resonance_designs']} designs; interleaved "
+        f"medians of {t['repeats']} runs; load average "
+        f"{' '.join(f'{x:.1f}' for x in m['load_average'])} on {m['cores']} cores)"
+    ]
+    for key, v in t["targets"].items():
+        op = "<=" if key[0] != "4" else ">="
+        lines.append(
+            f"  target {key:34s} {v['ratio']:10.4g} {op} {v['limit']:<6g} "
+            f"{'holds' if v['holds'] else 'MISSED'}  ({v['what']})"
+        )
+    s = t["speedups"]
+    lines.append(
+        f"  speed-up over today's kernels: out= {s['out']:.2f}x, fresh output {s['fresh']:.2f}x, "
+        f"surface |H| {s['surface']:.2f}x"
+    )
+    if "compile" in t:
+        for label, c in t["compile"].items():
+            lines.append(
+                f"  first use, {label.replace('_', ' ')}: import {c['import']:.2f} s; kernels "
+                f"{c['kernels_total']:.2f} s wall, {c['kernels_total_cpu']:.2f} s CPU"
+            )
+    return lines
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--small", action="store_true", help="20 x 20 designs x 500 frequencies")
@@ -107,6 +136,13 @@ def main(argv=None) -> int:
     if not args.no_compile:
         r["compile"] = perf.compile_times()
     print("\n".join(report(r)))
+    r["issue14"] = perf.targets(
+        repeats=args.repeats,
+        resonance_designs=10_000 if args.small else 100_000,
+        startup=not args.no_compile,
+        **size,
+    )
+    print("\n".join(report_targets(r["issue14"])))
     if args.save:
         r["about"] = (
             "Written by tools/benchmark.py "

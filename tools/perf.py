@@ -1,5 +1,6 @@
 """Performance comparisons of the response computation (used by ``tools/benchmark.py`` and the
-book's "Computing it fast" section).
+book's "Computing it fast" section; moved out of floorlib, issue 11). Import it from the
+repository root as ``from tools import perf``.
 
 Each comparison computes the same thing -- ``Y_i / Y_0`` of every mass of a grid of designs at
 many frequencies -- three ways: floorlib (:func:`floorlib.transmissibility`), python-control
@@ -24,7 +25,8 @@ import tracemalloc
 
 import numpy as np
 
-from floorlib.floor import Floor, paper_floor
+from floorlib import kernels
+from floorlib.floor import Floor, chain, paper_floor
 from floorlib.model import chain_matrices
 from floorlib.response import resonance, transmissibility, transmissibility_dense
 
@@ -197,8 +199,9 @@ def traced_peak(grid: Floor, f: np.ndarray) -> int:
 _CHILD = """
 import json, resource, sys
 import numpy as np, psutil, floorlib as fl
-from floorlib import perf
-grid, f = perf.design_grid({n_era}, {n_mp}), perf.frequencies({nf})
+grid = fl.paper_floor(variant=2, Era=np.linspace(4.0, 20.0, {n_era})[:, None],
+                      mp=np.linspace(100.0, 450.0, {n_mp})[None, :])
+f = np.linspace(1.0, 100.0, {nf})
 fl.transmissibility(grid[:20, :20], f)  # parallel kernel and threads up, before the baseline
 before = psutil.Process().memory_info().rss
 H = fl.transmissibility(grid, f)
@@ -229,15 +232,29 @@ def peak_memory(n_era: int, n_mp: int, nf: int) -> dict:
 
 
 def compile_times() -> dict:
-    """First-call cost in fresh processes: numba cache empty (compile) and warm (load)."""
+    """First-call cost in fresh processes: numba cache empty (compile) and warm (load).
+
+    The first use of every kernel the book uses: the complex response, the surface magnitude,
+    the resonance and the summaries. Wall and CPU seconds of this process (the machine is
+    shared: CPU says what the work cost, wall what it took).
+    """
     import tempfile
 
     code = (
-        "import time; t = time.perf_counter(); import floorlib as fl; t1 = time.perf_counter();"
-        "fl.transmissibility(fl.paper_floor(variant=2), [1.0]); t2 = time.perf_counter();"
-        "fl.resonance(fl.paper_floor(variant=2)); t3 = time.perf_counter();"
-        "print(t1 - t, t2 - t1, t3 - t2)"
+        "import time\n"
+        "def clock(): return time.perf_counter(), time.process_time()\n"
+        "t0 = clock(); import numpy as np, floorlib as fl; from floorlib import kernels\n"
+        "from floorlib.summaries import surface_summaries\n"
+        "t1 = clock(); floor = fl.paper_floor(variant=2)\n"
+        "fl.transmissibility(floor, [1.0]); t2 = clock()\n"
+        "fl.transmissibility(floor, [1.0], output='surface', magnitude=True); t3 = clock()\n"
+        "fl.resonance(floor); t4 = clock()\n"
+        "surface_summaries(floor, [1.0, 2.0]); t5 = clock()\n"
+        "ts = [t0, t1, t2, t3, t4, t5]\n"
+        "print(*[b[i] - a[i] for a, b in zip(ts, ts[1:]) for i in (0, 1)])\n"
     )
+    names = ("import", "first_transmissibility", "first_surface_gain", "first_resonance")
+    names += ("first_summaries",)
     out = {}
     with tempfile.TemporaryDirectory() as cache:
         for label in ("cold_cache", "warm_cache"):
@@ -245,8 +262,11 @@ def compile_times() -> dict:
             p = subprocess.run(
                 [sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env
             )
-            imp, tr, rs = map(float, p.stdout.split())
-            out[label] = {"import": imp, "first_transmissibility": tr, "first_resonance": rs}
+            v = list(map(float, p.stdout.split()))
+            out[label] = {name: v[2 * i] for i, name in enumerate(names)}
+            out[label]["cpu"] = {name: v[2 * i + 1] for i, name in enumerate(names)}
+            out[label]["kernels_total"] = sum(v[2 * i] for i in range(1, len(names)))
+            out[label]["kernels_total_cpu"] = sum(v[2 * i + 1] for i in range(1, len(names)))
     return out
 
 
@@ -277,3 +297,267 @@ def machine() -> dict:
         "max_rss_bytes": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024,
         "date_utc": time.strftime("%Y-%m-%d %H:%M", time.gmtime()),
     }
+
+
+# --- issue 14: the targets, each a ratio measured side by side in this run -------------------
+
+
+def _baseline():
+    """Today's kernels (before issue 14), ``tools/baseline_kernels.py``."""
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).with_name("baseline_kernels.py")
+    spec = importlib.util.spec_from_file_location("floorlib_baseline_kernels", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _threaded(fn, a, *rest):
+    """``fn(part_of_a, ...)`` over ``kernels.threads()`` parts of ``a`` along axis 0, in threads."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    nt = kernels.threads()
+    edges = [a.shape[0] * t // nt for t in range(nt + 1)]
+    parts = [
+        tuple(x[edges[t] : edges[t + 1]] if isinstance(x, np.ndarray) else x for x in (a, *rest))
+        for t in range(nt)
+    ]
+    with ThreadPoolExecutor(nt) as pool:
+        list(pool.map(lambda p: fn(*p), parts))
+
+
+def _side_by_side(fns: dict, repeats: int) -> dict:
+    """Median wall time of each function, the functions run in turn in every round.
+
+    Interleaving makes the ratios fair on a shared machine: a burst of load hits all of them.
+    """
+    runs = {k: [] for k in fns}
+    for _ in range(repeats):
+        for k, fn in fns.items():
+            t, c = time.perf_counter(), time.process_time()
+            fn()
+            runs[k].append((time.perf_counter() - t, time.process_time() - c))
+    return {k: {"seconds": statistics.median(w for w, _ in r), "runs": r} for k, r in runs.items()}
+
+
+def _target(value, limit, below=True, what=""):
+    return {
+        "ratio": value,
+        "limit": limit,
+        "holds": bool(value <= limit if below else value >= limit),
+        "what": what,
+    }
+
+
+def _long_chain_check(n: int = 100, frequencies: int = 5, seed: int = 1) -> dict:
+    """Non-finite fraction before/after at chain length ``n``; worst error vs mpmath (sample)."""
+    import mpmath as mp
+
+    rng = np.random.default_rng(seed)
+    m, k, b = (
+        10 ** rng.uniform(0.5, 3, n),
+        10 ** rng.uniform(4, 7.5, n),
+        10 ** rng.uniform(0, 3.5, n),
+    )
+    floor = chain(m, k, b)
+    f = np.geomspace(0.01, 1e4, 200)
+    old = _baseline().transmissibility(floor, f)
+    new = transmissibility(floor, f)
+    mp.mp.dps = 40
+    worst = 0.0
+    for jf in np.linspace(0, f.size - 1, frequencies).astype(int):
+        w = 2 * mp.pi * mp.mpf(f[jf])
+        z = [mp.mpf(k[i]) + 1j * w * mp.mpf(b[i]) for i in range(n)]
+        dg = [z[i] + (z[i + 1] if i + 1 < n else 0) - w * w * mp.mpf(m[i]) for i in range(n)]
+        c, d = [mp.mpc(0)] * n, [mp.mpc(0)] * n
+        for i in range(n):
+            den = dg[i] + (z[i] * c[i - 1] if i else 0)
+            c[i] = -z[i + 1] / den if i + 1 < n else 0
+            d[i] = ((z[0] if i == 0 else 0) + (z[i] * d[i - 1] if i else 0)) / den
+        y = d[-1]
+        for i in range(n - 1, -1, -1):
+            if i < n - 1:
+                y = d[i] - c[i] * y
+            a = abs(y)
+            if 1e-290 < a < 1e290:
+                h = complex(new[jf, i])
+                worst = max(worst, float(abs(mp.mpc(h.real, h.imag) - y) / a))
+    return {
+        "n": n,
+        "baseline_nonfinite_fraction": float(np.mean(~np.isfinite(old))),
+        "nonfinite_fraction": float(np.mean(~np.isfinite(new))),
+        "worst_relative_error_vs_mpmath": worst,
+    }
+
+
+def targets(
+    n_era: int = 100,
+    n_mp: int = 100,
+    nf: int = 2000,
+    repeats: int = 5,
+    resonance_designs: int = 100_000,
+    startup: bool = True,
+) -> dict:
+    """Issue 14's targets: every ratio measured side by side (interleaved medians) in one run."""
+    base = _baseline()
+    grid = design_grid(n_era, n_mp)
+    f = frequencies(nf)
+    shape = grid.shape + (nf, grid.n)
+    small = _subset(grid, 2)
+    for mod in (base, None):  # compile / load both before timing
+        (mod.transmissibility if mod else transmissibility)(small, f[:3])
+        (mod.transmissibility if mod else transmissibility)(
+            small,
+            f[:3],
+            "surface" if mod else "displacement",
+            *(() if mod else ("surface",)),
+            magnitude=True,
+        )
+        (mod.resonance if mod else resonance)(small)
+    t, bitwise, diff = _into_out(base, grid, f, repeats)
+
+    def fresh_floor():
+        a = np.empty(shape, complex)
+        _threaded(lambda part: np.copyto(part, 1.0), a)
+        return a
+
+    t.update(
+        _side_by_side(
+            {
+                "fresh_floor": fresh_floor,
+                "fresh": lambda: transmissibility(grid, f),
+                "baseline_fresh": lambda: base.transmissibility(grid, f),
+            },
+            repeats,
+        )
+    )
+    side = int(round(np.sqrt(resonance_designs)))
+    rgrid = design_grid(side, side)
+    t.update(
+        _side_by_side(
+            {
+                "resonance": lambda: resonance(rgrid),
+                "baseline_resonance": lambda: base.resonance(rgrid),
+            },
+            repeats,
+        )
+    )
+    sec = {k: v["seconds"] for k, v in t.items()}
+    res = {
+        "designs": int(np.prod(grid.shape)),
+        "frequencies": nf,
+        "masses": grid.n,
+        "repeats": repeats,
+        "resonance_designs": side * side,
+        "timings": t,
+        "equal_to_baseline": {"bitwise": bitwise, "max_relative_difference": diff},
+    }
+    tg = {
+        "1_out_over_copyto": _target(
+            sec["out"] / sec["copyto"],
+            1.3,
+            what="full output into out= / np.copyto of that array (same threads)",
+        ),
+        "1_fresh_over_allocation": _target(
+            sec["fresh"] / sec["fresh_floor"],
+            1.2,
+            what="default call (fresh output) / allocate and fill a fresh array (same threads)",
+        ),
+        "1_surface_over_copyto": _target(
+            sec["surface"] / sec["surface_copyto"],
+            1.5,
+            what="surface |H| into out= / np.copyto of that array",
+        ),
+        "1_equal_to_today": _target(
+            0.0 if bitwise else diff, 1e-13, what="max relative difference from today's kernels"
+        ),
+        "4_resonance_speedup": _target(
+            sec["baseline_resonance"] / sec["resonance"],
+            1.6,
+            below=False,
+            what=f"today's fl.resonance / new, {side * side} designs",
+        ),
+    }
+    res["speedups"] = {
+        "out": sec["baseline_out"] / sec["out"],
+        "fresh": sec["baseline_fresh"] / sec["fresh"],
+        "surface": sec["baseline_surface"] / sec["surface"],
+    }
+    lc = _long_chain_check()
+    res["long_chain"] = lc
+    tg["2_long_chain_error"] = _target(
+        max(
+            lc["worst_relative_error_vs_mpmath"],
+            lc["nonfinite_fraction"] * np.inf if lc["nonfinite_fraction"] else 0.0,
+        ),
+        1e-10,
+        what=f"n = {lc['n']}: worst relative error vs mpmath, all finite (today {100 * lc['baseline_nonfinite_fraction']:.0f} % non-finite)",
+    )
+    res["summaries_memory"] = _summaries_memory(grid, f)
+    sm = res["summaries_memory"]
+    tg["5_summaries_memory_over_designs"] = _target(
+        sm["peak_bytes_per_design"],
+        1024.0,
+        what=f"peak bytes per design of the summaries ({sm['designs']} designs x {nf} frequencies; the gain array alone: {8 * nf} bytes per design)",
+    )
+    if startup:
+        c = compile_times()
+        res["compile"] = c
+        tg["3_cold_start_seconds"] = _target(
+            c["cold_cache"]["kernels_total"],
+            3.0,
+            what="first use of every kernel, empty numba cache [s, wall]",
+        )
+        tg["3_warm_start_seconds"] = _target(
+            c["warm_cache"]["kernels_total"],
+            0.5,
+            what="the same in a second process (cache) [s, wall]",
+        )
+    res["targets"] = tg
+    res["machine"] = machine()
+    return res
+
+
+def _into_out(base, grid, f, repeats):
+    """Target 1 into reused arrays: floorlib, today's kernels and np.copyto, interleaved."""
+    nf = f.size
+    shape = grid.shape + (nf, grid.n)
+    out = np.empty(shape, complex)
+    src = np.ones(shape, complex)
+    gain = np.empty(grid.shape + (nf,))
+    gsrc = np.ones(grid.shape + (nf,))
+    copy = lambda a, b: np.copyto(a, b)  # noqa: E731
+    t = _side_by_side(
+        {
+            "copyto": lambda: _threaded(copy, out, src),
+            "out": lambda: transmissibility(grid, f, out=out),
+            "baseline_out": lambda: base.transmissibility(grid, f, out=out),
+            "surface_copyto": lambda: _threaded(copy, gain, gsrc),
+            "surface": lambda: transmissibility(
+                grid, f, output="surface", magnitude=True, out=gain
+            ),
+            "baseline_surface": lambda: base.transmissibility(grid, f, "surface", True, out=gain),
+        },
+        repeats,
+    )
+    same_out = transmissibility(grid, f)
+    same_base = base.transmissibility(grid, f)
+    diff = float(np.max(np.abs(same_out - same_base) / np.abs(same_base)))
+    bitwise = bool(np.array_equal(same_out, same_base))
+    return t, bitwise, diff
+
+
+def _summaries_memory(grid: Floor, f: np.ndarray) -> dict:
+    """Peak traced bytes of :func:`floorlib.summaries.surface_summaries` over a grid."""
+    from floorlib.summaries import surface_summaries
+
+    surface_summaries(_subset(grid, 2), f)
+    tracemalloc.start()
+    tracemalloc.reset_peak()
+    surface_summaries(grid, f, band=(4.0, 8.0))
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    nd = int(np.prod(grid.shape))
+    return {"designs": nd, "peak_bytes": peak, "peak_bytes_per_design": peak / nd}
