@@ -372,8 +372,9 @@ def test_long_chains_are_finite_and_match_mpmath(engine, n):
 
 def test_benchmark_compares_the_same_system():
     # the benchmark's python-control model and dense solve compute what floorlib computes
-    perf = pytest.importorskip("floorlib.perf")
     pytest.importorskip("control")
+    from tools import perf
+
     grid = perf.design_grid(2, 3)
     same = perf.check_same_system(grid, perf.frequencies(150))
     assert same["control_vs_floorlib"] < 1e-9
@@ -382,18 +383,16 @@ def test_benchmark_compares_the_same_system():
 
 @needs_numba
 def test_benchmark_runs_and_reports_at_tiny_size():
-    import importlib.util
-    from pathlib import Path
-
-    from floorlib import perf
+    from tools import benchmark, perf
 
     r = perf.run(
         2, 2, 20, repeats=1, control_designs=1, dense_designs=2, numpy_designs=2, memory=False
     )
     assert r["designs"] == 4 and r["b_control"]["extrapolated"]
-    path = Path(__file__).parents[1] / "tools" / "benchmark.py"
-    spec = importlib.util.spec_from_file_location("benchmark", path)
-    bench = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(bench)
-    lines = bench.report(r)
+    lines = benchmark.report(r)
     assert lines[-1].startswith("targets: (a) <= 1 s")
+    t = perf.targets(2, 2, 20, repeats=1, resonance_designs=9, startup=False)
+    assert t["equal_to_baseline"]["bitwise"]
+    lines = benchmark.report_targets(t)
+    assert len(lines) == len(t["targets"]) + 2
+    assert all(("holds" in line) or ("MISSED" in line) for line in lines[1:-1])

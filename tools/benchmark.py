@@ -14,7 +14,10 @@ import json
 import os
 import sys
 
-import perf  # tools/perf.py (this script's directory is on sys.path)
+try:
+    from tools import perf  # imported from the repository root (tests, notebooks)
+except ImportError:  # run as a script: tools/ is on sys.path
+    import perf
 
 TARGETS = {  # issue 7, on the project's 2-core machine
     "a_seconds": 1.0,

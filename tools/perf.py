@@ -307,11 +307,14 @@ def _baseline():
     import importlib.util
     from pathlib import Path
 
-    path = Path(__file__).with_name("baseline_kernels.py")
-    spec = importlib.util.spec_from_file_location("floorlib_baseline_kernels", path)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    name = "floorlib_baseline_kernels"
+    if name not in sys.modules:
+        path = Path(__file__).with_name("baseline_kernels.py")
+        spec = importlib.util.spec_from_file_location(name, path)
+        mod = importlib.util.module_from_spec(spec)
+        sys.modules[name] = mod  # numba's cache looks the module up by name
+        spec.loader.exec_module(mod)
+    return sys.modules[name]
 
 
 def _threaded(fn, a, *rest):
