@@ -182,6 +182,12 @@ def response(m, kinv, tau, w, power, surface, out, d0, d1):
     ``out`` receives the response, a real one its magnitude (one compiled version per dtype).
     Work arrays are allocated once per call; every write to ``out`` is contiguous.
     """
+    _response_rows(m, kinv, tau, w, power, surface, out, d0, d1, d0 - d0)  # int64, not a literal
+
+
+@nb.njit(cache=True, nogil=True)
+def _response_rows(m, kinv, tau, w, power, surface, out, d0, d1, o0):
+    """:func:`response` of designs ``d0:d1`` into rows ``d - o0`` of ``out``."""
     n = m.shape[1]
     nf = w.shape[0]
     Yr = np.empty((n + 1, BLOCK))  # row i + 1: scaled amplitude of mass i (row 0: the base)
@@ -248,12 +254,12 @@ def response(m, kinv, tau, w, power, surface, out, d0, d1):
             for jj in range(nb_):  # contiguous writes: out[d, j0 + jj, :]
                 j = j0 + jj
                 if not (ok[jj] and abs(Pr[jj]) + abs(Pi[jj]) < BIG):
-                    _point_scaled(md, kd, td, w[j], power, surface, out, d, j, Wr, Wi, We)
+                    _point_scaled(md, kd, td, w[j], power, surface, out, d - o0, j, Wr, Wi, We)
                 elif surface:
-                    _store(out, d, j, 0, Pr[jj], Pi[jj])
+                    _store(out, d - o0, j, 0, Pr[jj], Pi[jj])
                 else:
                     for i in range(n):
-                        _store(out, d, j, i, Yr[i + 1, jj], Yi[i + 1, jj])
+                        _store(out, d - o0, j, i, Yr[i + 1, jj], Yi[i + 1, jj])
 
 
 # --- the first resonance --------------------------------------------------------------------
@@ -304,7 +310,7 @@ def first_natural_frequency(md, kd):
     return math.sqrt(x) / (2.0 * math.pi)
 
 
-@nb.njit(cache=True, inline="always")
+@nb.njit(cache=True)
 def _surface_gain2(md, kd, td, f, scaled):
     """|Y_top / Y_0|^2 of one design at ``f`` [Hz]; ``scaled``: any chain length.
 
@@ -331,7 +337,7 @@ def _surface_gain2(md, kd, td, f, scaled):
     return p / (yr * yr + yi * yi)
 
 
-@nb.njit(cache=True, inline="always")
+@nb.njit(cache=True)
 def _chunk_gains2(md, kd, td, f1, scan, p, count, work):
     """Unscaled :func:`_surface_gain2` at ``f1 * scan[p:p + count]`` into ``work[6]``, vectorised
     over the frequencies (rows 0-5: the state)."""
@@ -494,12 +500,13 @@ def first_peak(m, kinv, tau, scan, tol, fr, peak, f1, d0, d1):
     ``peak``, ``f1``.
     """
     work = np.empty((7, SCAN_CHUNK))
+    unscaled = d0 > d1  # False, typed as a run-time boolean: one compiled version serves both
     for d in range(d0, d1):
         md, kd, td = m[d], kinv[d], tau[d]
         f1[d] = first_natural_frequency(md, kd)
-        a, g, safe = _first_peak_design(md, kd, td, f1[d], scan, tol, False, work)
+        a, g, safe = _first_peak_design(md, kd, td, f1[d], scan, tol, unscaled, work)
         if not safe:
-            a, g, safe = _first_peak_design(md, kd, td, f1[d], scan, tol, True, work)
+            a, g, safe = _first_peak_design(md, kd, td, f1[d], scan, tol, not unscaled, work)
         fr[d] = a
         peak[d] = g
 
@@ -518,10 +525,12 @@ def surface_summaries(m, kinv, tau, w, power, c, inband, peak, arg, band, wrms, 
     nf = w.shape[0]
     g = np.empty((1, nf, 1))
     g0 = np.empty((1, nf if power != 0 else 0, 1))
+    surface = nf >= 0  # True, typed as a run-time boolean and int: the kernels compiled for
+    displacement = power * 0  # transmissibility serve here too (a literal would recompile)
     for d in range(d0, d1):
-        response(m[d : d + 1], kinv[d : d + 1], tau[d : d + 1], w, power, True, g, 0, 1)
+        _response_rows(m, kinv, tau, w, power, surface, g, d, d + 1, d)
         if power != 0:
-            response(m[d : d + 1], kinv[d : d + 1], tau[d : d + 1], w, 0, True, g0, 0, 1)
+            _response_rows(m, kinv, tau, w, displacement, surface, g0, d, d + 1, d)
         best, jbest, bmax, acc = -1.0, -1, -1.0, 0.0
         for j in range(nf):
             x = g[0, j, 0]
