@@ -90,7 +90,7 @@ def _store(out, d, j, col, hr, hi):
     """``out[d, j, col] = hr + j hi``, or ``|hr + j hi|`` when ``out`` is real (compiled below)."""
 
 
-@overload(_store)
+@overload(_store, inline="always")
 def _store_by_dtype(out, d, j, col, hr, hi):
     if isinstance(out.dtype, nb.types.Complex):
 
@@ -251,15 +251,22 @@ def _response_rows(m, kinv, tau, w, power, surface, out, d0, d1, o0):
                         qi = Yi[i + 1, jj]
                         Yr[i + 1, jj] = pr * qr - pi * qi
                         Yi[i + 1, jj] = pr * qi + pi * qr
-            for jj in range(nb_):  # contiguous writes: out[d, j0 + jj, :]
-                j = j0 + jj
-                if not (ok[jj] and abs(Pr[jj]) + abs(Pi[jj]) < BIG):
-                    _point_scaled(md, kd, td, w[j], power, surface, out, d - o0, j, Wr, Wi, We)
-                elif surface:
-                    _store(out, d - o0, j, 0, Pr[jj], Pi[jj])
-                else:
+            bad = 0
+            for jj in range(nb_):  # the product at the top in range? (False for inf, NaN)
+                ok[jj] = ok[jj] and abs(Pr[jj]) + abs(Pi[jj]) < BIG
+                bad += not ok[jj]
+            if surface:  # contiguous writes: out[d, j0:j0 + nb_, 0], then out[d, j, :]
+                for jj in range(nb_):
+                    _store(out, d - o0, j0 + jj, 0, Pr[jj], Pi[jj])
+            else:
+                for jj in range(nb_):
                     for i in range(n):
-                        _store(out, d - o0, j, i, Yr[i + 1, jj], Yi[i + 1, jj])
+                        _store(out, d - o0, j0 + jj, i, Yr[i + 1, jj], Yi[i + 1, jj])
+            if bad:  # the rare frequencies out of range: again, scaled (no call in the loops above)
+                for jj in range(nb_):
+                    if not ok[jj]:
+                        j = j0 + jj
+                        _point_scaled(md, kd, td, w[j], power, surface, out, d - o0, j, Wr, Wi, We)
 
 
 # --- the first resonance --------------------------------------------------------------------
