@@ -143,28 +143,3 @@ def surface_summaries(
         band_max=band_max.reshape(shape),
         weighted_rms=wrms.reshape(shape),
     )
-
-
-def surface_summaries_dask(masses, stiffness, damping, f, quantity="displacement", **kwargs):
-    """:func:`surface_summaries` of a chain given as Dask arrays ``(designs, n)``.
-
-    The arrays are chunked over designs only (one chunk along the chain); every chunk runs
-    :func:`surface_summaries` where Dask schedules it. Returns a dict of 1-D Dask arrays
-    (``peak``, ``peak_frequency``, ``band_max``, ``weighted_rms``), lazily.
-    """
-    import dask.array as da
-
-    arrays = [da.asarray(a) for a in (masses, stiffness, damping)]
-    n = arrays[0].shape[-1]
-    arrays = [a.rechunk({1: n}) for a in arrays]
-    f = np.asarray(f, dtype=float)
-
-    def block(m, k, b, field):
-        from .floor import chain
-
-        return getattr(surface_summaries(chain(m, k, b), f, quantity, **kwargs), field)
-
-    return {
-        field: da.map_blocks(block, *arrays, field, drop_axis=1, dtype=float)
-        for field in ("peak", "peak_frequency", "band_max", "weighted_rms")
-    }
