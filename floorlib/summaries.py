@@ -5,8 +5,7 @@ peak, the largest gain in a band, and the ISO 2631-1 weighted r.m.s. acceleratio
 :func:`surface_summaries` computes them per design inside the compiled kernel (numba engine;
 one design's gains at a time per thread) or over chunks of designs (numpy engine), so the
 memory is proportional to the designs, not to designs x frequencies (1e6 designs x 2000
-frequencies would be 119 GiB of complex output). :func:`surface_summaries_dask` runs the same
-on Dask arrays chunked over designs (an optional dependency), for sweeps beyond one machine.
+frequencies would be 119 GiB of complex output).
 """
 
 from __future__ import annotations
