@@ -36,13 +36,18 @@ def rel_err(a, b):
 
 @pytest.fixture(scope="module")
 def symbolic():
-    """Lambdified SymPy matrices and transfer functions for chains of 3, 4 and 6 masses."""
+    """Lambdified SymPy matrices and transfer functions for chains of 3, 4 and 6 masses.
+
+    The transfer functions come from the chain's continuant recursion (milliseconds), which
+    ``test_continuant_equals_cramer_*`` proves equal to Cramer's rule on the general
+    determinants: exactly (symbolic difference zero) at n = 3, numerically at n = 4. (Before,
+    this fixture built Cramer's forms for n = 3 and 4 itself, and the n = 4 test built them
+    again: 2.4 s of SymPy each on this machine.)
+    """
     out = {}
-    for n in (3, 4):
+    for n in (3, 4, 6):
         ch = lc.build_chain(n)
-        out[n] = (lc.numeric_matrices(ch), lc.numeric_transfer(ch, method="cramer"))
-    ch6 = lc.build_chain(6)
-    out[6] = (lc.numeric_matrices(ch6), lc.numeric_transfer(ch6, method="continuant"))
+        out[n] = (lc.numeric_matrices(ch), lc.numeric_transfer(ch, method="continuant"))
     return out
 
 
@@ -91,8 +96,18 @@ def test_paper_floor_matches_sympy_in_paper_names(variant):
     assert worst < RTOL, f"variant {variant}: floorlib differs from SymPy by {worst:.2e}"
 
 
+def test_continuant_equals_cramer_exactly():
+    """At n = 3 the continuant's transfer functions are Cramer's, term for term (no simplify:
+    the numerator of the difference, brought over one denominator and expanded, is 0)."""
+    ch = lc.build_chain(3)
+    cramer = lc.transfer_functions(ch, method="cramer")
+    continuant = lc.transfer_functions(ch, method="continuant")
+    for a, b in zip(cramer, continuant, strict=True):
+        assert lc.sp.expand(lc.sp.numer(lc.sp.together(a - b))) == 0
+
+
 def test_continuant_equals_cramer_numerically():
-    """The fast closed form used for the 6-mass chain equals general Cramer algebra."""
+    """The fast closed form used for every chain in these tests equals general Cramer algebra."""
     ch = lc.build_chain(4)
     a = lc.numeric_transfer(ch, method="cramer")
     c = lc.numeric_transfer(ch, method="continuant")
