@@ -18,10 +18,11 @@ rest multiply-adds that the compiler vectorises over a block of frequencies.
 **Any chain length.** For long chains or high frequencies ``Yt`` grows like the product of the
 links' ``w^2 m / k`` and overflows double precision (n = 100 at 1 kHz: 1e300), although the answer
 ``|H|`` (down to 1e-300) is representable. Every block checks the pair at the base and the
-product at the top (an overflow anywhere shows there as inf or NaN); a frequency that leaves
-``[2^-SHIFT, 2^SHIFT]`` is recomputed by :func:`_point_scaled`, which carries the pair as
-mantissa times ``2^e``, rescaling by exact powers of two, and forms ``H`` with ``ldexp``. The
-common case never rescales and stays bitwise equal to the unscaled recursion.
+product at the top (an overflow anywhere shows there as inf or NaN); a design with a frequency
+that leaves ``[2^-SHIFT, 2^SHIFT]`` is flagged and recomputed by :func:`response_scaled`
+(:func:`_point_scaled`), which carries the pair as mantissa times ``2^e``, rescaling by exact
+powers of two, and forms ``H`` with ``ldexp``. That kernel compiles only when first needed; where
+nothing rescales it is bitwise equal to the unscaled recursion.
 
 **Threads.** The kernels are serial, compiled with ``nogil=True`` and ``cache=True``, and take a
 range of designs ``d0:d1``; :func:`run` splits the designs over threads (one call, so one set
@@ -119,7 +120,10 @@ def _store_scaled_by_dtype(out, d, j, col, hr, hi, e):
         return store_complex
 
     def store_magnitude(out, d, j, col, hr, hi, e):
-        out[d, j, col] = math.ldexp(math.hypot(hr, hi), e)
+        if e == 0 and abs(hr) < BIG and abs(hi) < BIG:  # as the unscaled path: bit for bit
+            out[d, j, col] = math.sqrt(hr * hr + hi * hi)
+        else:
+            out[d, j, col] = math.ldexp(math.hypot(hr, hi), e)
 
     return store_magnitude
 
@@ -175,19 +179,20 @@ def _point_scaled(md, kd, td, wj, power, surface, out, d, j, Wr, Wi, We):
 
 
 @nb.njit(cache=True, nogil=True)
-def response(m, kinv, tau, w, power, surface, out, d0, d1):
+def response(m, kinv, tau, w, power, surface, out, flags, d0, d1):
     """Fill ``out[d0:d1]`` (designs, nf, n or 1) with ``(j w)^power Y_i / Y_0``, or its magnitude.
 
     ``m``, ``kinv = 1/k``, ``tau = b/k`` have shape (designs, n); ``w`` (nf,) [rad/s]. A complex
     ``out`` receives the response, a real one its magnitude (one compiled version per dtype).
     Work arrays are allocated once per call; every write to ``out`` is contiguous.
     """
-    _response_rows(m, kinv, tau, w, power, surface, out, d0, d1, d0 - d0)  # int64, not a literal
+    _response_rows(m, kinv, tau, w, power, surface, out, d0, d1, d0 - d0, flags)  # int64 o0
 
 
 @nb.njit(cache=True, nogil=True)
-def _response_rows(m, kinv, tau, w, power, surface, out, d0, d1, o0):
-    """:func:`response` of designs ``d0:d1`` into rows ``d - o0`` of ``out``."""
+def _response_rows(m, kinv, tau, w, power, surface, out, d0, d1, o0, flags):
+    """:func:`response` of designs ``d0:d1`` into rows ``d - o0`` of ``out``; ``flags[d] = 1``
+    where a frequency left the safe range (then :func:`response_scaled` redoes the design)."""
     n = m.shape[1]
     nf = w.shape[0]
     Yr = np.empty((n + 1, BLOCK))  # row i + 1: scaled amplitude of mass i (row 0: the base)
@@ -197,9 +202,6 @@ def _response_rows(m, kinv, tau, w, power, surface, out, d0, d1, o0):
     Pr = np.empty(BLOCK)
     Pi = np.empty(BLOCK)
     ok = np.empty(BLOCK, np.bool_)
-    Wr = np.empty(n)  # per-frequency work of the scaled path
-    Wi = np.empty(n)
-    We = np.empty(n, np.int64)
     for d in range(d0, d1):
         md, kd, td = m[d], kinv[d], tau[d]
         for j0 in range(0, nf, BLOCK):
@@ -262,11 +264,25 @@ def _response_rows(m, kinv, tau, w, power, surface, out, d0, d1, o0):
                 for jj in range(nb_):
                     for i in range(n):
                         _store(out, d - o0, j0 + jj, i, Yr[i + 1, jj], Yi[i + 1, jj])
-            if bad:  # the rare frequencies out of range: again, scaled (no call in the loops above)
-                for jj in range(nb_):
-                    if not ok[jj]:
-                        j = j0 + jj
-                        _point_scaled(md, kd, td, w[j], power, surface, out, d - o0, j, Wr, Wi, We)
+            if bad:  # rare: the caller recomputes this design with response_scaled
+                flags[d] = 1
+
+
+@nb.njit(cache=True, nogil=True)
+def response_scaled(m, kinv, tau, w, power, surface, out, designs):
+    """:func:`response` of the listed ``designs`` with exponent tracking at every frequency.
+
+    A separate kernel, compiled the first time a chain needs it (long chains, extreme
+    frequencies), so the common first use does not pay for it. Equal to :func:`response`
+    bit for bit where no value leaves the safe range.
+    """
+    n = m.shape[1]
+    Wr = np.empty(n)
+    Wi = np.empty(n)
+    We = np.empty(n, np.int64)
+    for d in designs:
+        for j in range(w.shape[0]):
+            _point_scaled(m[d], kinv[d], tau[d], w[j], power, surface, out, d, j, Wr, Wi, We)
 
 
 # --- the first resonance --------------------------------------------------------------------
@@ -522,12 +538,13 @@ def first_peak(m, kinv, tau, scan, tol, fr, peak, f1, d0, d1):
 
 
 @nb.njit(cache=True, nogil=True)
-def surface_summaries(m, kinv, tau, w, power, c, inband, peak, arg, band, wrms, d0, d1):
+def surface_summaries(m, kinv, tau, w, power, c, inband, peak, arg, band, wrms, flags, d0, d1):
     """Reductions over frequency of the surface gain ``|(j w)^power Y_top / Y_0|``, designs d0:d1.
 
     Per design: ``peak`` (max over ``w``), ``arg`` (its index), ``band`` (max where ``inband``)
     and ``wrms = sqrt(sum_j c_j |Y_top/Y_0|_j^2)`` (the displacement ratio, weights ``c``).
     The gains of one design at a time live in a work row of ``nf`` values (per call).
+    ``flags[d] = 1`` where a value left the safe range: the caller redoes those designs.
     """
     nf = w.shape[0]
     g = np.empty((1, nf, 1))
@@ -535,9 +552,9 @@ def surface_summaries(m, kinv, tau, w, power, c, inband, peak, arg, band, wrms, 
     surface = nf >= 0  # True, typed as a run-time boolean and int: the kernels compiled for
     displacement = power * 0  # transmissibility serve here too (a literal would recompile)
     for d in range(d0, d1):
-        _response_rows(m, kinv, tau, w, power, surface, g, d, d + 1, d)
+        _response_rows(m, kinv, tau, w, power, surface, g, d, d + 1, d, flags)
         if power != 0:
-            _response_rows(m, kinv, tau, w, displacement, surface, g0, d, d + 1, d)
+            _response_rows(m, kinv, tau, w, displacement, surface, g0, d, d + 1, d, flags)
         best, jbest, bmax, acc = -1.0, -1, -1.0, 0.0
         for j in range(nf):
             x = g[0, j, 0]

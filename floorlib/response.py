@@ -143,7 +143,11 @@ def transmissibility(
     power = _QUANTITY_POWER[quantity]
     if kern is not None:
         m, kinv, tau = _flat_chain(floor)
-        kern.run(kern.response, m.shape[0], m.size * w.size, m, kinv, tau, w, power, surface, view)
+        flags = np.zeros(m.shape[0], np.uint8)
+        args = (m, kinv, tau, w, power, surface, view, flags)
+        kern.run(kern.response, m.shape[0], m.size * w.size, *args)
+        if flags.any():  # long chains, extreme frequencies: those designs again, scaled
+            kern.response_scaled(m, kinv, tau, w, power, surface, view, np.flatnonzero(flags))
         return out
     n = floor.n
     m, k, b = (np.reshape(a, (-1, 1, n)) for a in (floor.masses, floor.stiffness, floor.damping))

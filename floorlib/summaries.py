@@ -113,8 +113,29 @@ def surface_summaries(
     if kern is not None:
         m, kinv, tau = _flat_chain(floor)
         w = 2 * np.pi * f
-        args = (m, kinv, tau, w, power, c, inband, peak, arg, band_max, wrms)
+        flags = np.zeros(nd, np.uint8)
+        args = (m, kinv, tau, w, power, c, inband, peak, arg, band_max, wrms, flags)
         kern.run(kern.surface_summaries, nd, m.size * f.size, *args)
+        redo = np.flatnonzero(flags)  # values out of the kernel's safe range: the scaled path
+        if redo.size:
+            sub = Floor(
+                m[redo],
+                1.0 / kinv[redo],
+                tau[redo] / kinv[redo],
+                floor.mass_names,
+                floor.link_names,
+            )
+            s = surface_summaries(
+                sub,
+                f,
+                quantity,
+                band=band,
+                base_rms=base_rms,
+                weighting_name=weighting_name,
+                engine="numpy",
+            )
+            peak[redo], band_max[redo], wrms[redo] = s.peak, s.band_max, s.weighted_rms
+            arg[redo] = np.argmax(f[None, :] == s.peak_frequency[:, None], axis=1)
     else:
         flat = Floor(
             *(np.reshape(a, (-1, floor.n)) for a in (floor.masses, floor.stiffness, floor.damping)),

@@ -84,8 +84,10 @@ def test_parallel_and_serial_kernels_agree_exactly():
     a = np.empty((300, 600, 4), complex)
     b = np.empty_like(a)
     assert m.size * w.size >= kernels.PARALLEL_MIN_WORK
-    kernels.run(kernels.response, 300, m.size * w.size, m, kinv, tau, w, 0, False, a)
-    kernels.response(m, kinv, tau, w, 0, False, b, 0, 300)  # one thread, one call
+    flags = np.zeros(300, np.uint8)
+    kernels.run(kernels.response, 300, m.size * w.size, m, kinv, tau, w, 0, False, a, flags)
+    kernels.response(m, kinv, tau, w, 0, False, b, flags, 0, 300)  # one thread, one call
+    assert not flags.any()
     np.testing.assert_array_equal(a, b)
 
 
