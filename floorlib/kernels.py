@@ -334,14 +334,8 @@ def first_natural_frequency(md, kd):
 
 
 @nb.njit(cache=True)
-def _surface_gain2(md, kd, td, f, scaled):
-    """|Y_top / Y_0|^2 of one design at ``f`` [Hz]; ``scaled``: any chain length.
-
-    Inlined into the scans (a call in their loops costs more than the arithmetic); the caller
-    checks the unscaled result and repeats the design scaled if a value left the safe range.
-    """
-    if scaled:
-        return _surface_gain2_scaled(md, kd, td, f)
+def _surface_gain2(md, kd, td, f):
+    """|Y_top / Y_0|^2 of one design at ``f`` [Hz], unscaled (the caller checks the range)."""
     n = md.shape[0]
     w = 2.0 * math.pi * f
     s = w * w
@@ -403,35 +397,7 @@ def _safe(g):
 
 
 @nb.njit(cache=True)
-def _surface_gain2_scaled(md, kd, td, f):
-    """|Y_top / Y_0|^2 of one design at ``f`` [Hz] (scaled: finite at any chain length)."""
-    n = md.shape[0]
-    w = 2.0 * math.pi * f
-    s = w * w
-    yr, yi = 1.0, 0.0
-    gr, gi = s * md[n - 1], 0.0
-    p = 1.0  # |prod zt|^2
-    e = 0
-    ep = 0
-    for i in range(n - 1, -1, -1):
-        zi = w * td[i]
-        nyr = yr - zi * yi - kd[i] * gr
-        nyi = yi + zi * yr - kd[i] * gi
-        sm = s * md[i - 1] if i > 0 else 0.0
-        gr, gi = gr - zi * gi + sm * nyr, gi + zi * gr + sm * nyi
-        yr, yi = nyr, nyi
-        p *= 1.0 + zi * zi
-        a = max(max(abs(yr), abs(yi)), max(abs(gr), abs(gi)))
-        if a > BIG or a < TINY:
-            e, yr, yi, gr, gi = _rescale(e, a, yr, yi, gr, gi)
-        if p > BIG:
-            p *= TINY
-            ep += SHIFT
-    return math.ldexp(p / (yr * yr + yi * yi), ep - 2 * e)
-
-
-@nb.njit(cache=True)
-def _first_peak_design(md, kd, td, f1, scan, tol, scaled, work):
+def _first_peak_design(md, kd, td, f1, scan, tol, work):
     """(frequency [Hz], gain, all gains safe) of the first peak of one design.
 
     Bracket: the scan runs up ``f1 * scan`` (the caller's window). If the gain already falls
@@ -443,15 +409,15 @@ def _first_peak_design(md, kd, td, f1, scan, tol, scaled, work):
     points = scan.shape[0]
     fa = f1 * scan[0]
     fb = f1 * scan[1]
-    ga = _surface_gain2(md, kd, td, fa, scaled)
-    gb = _surface_gain2(md, kd, td, fb, scaled)
+    ga = _surface_gain2(md, kd, td, fa)
+    gb = _surface_gain2(md, kd, td, fb)
     safe = _safe(ga) and _safe(gb)
     if not gb > ga:  # falling at the start: step down until the gain below is lower
         down = scan[0] / scan[1]
         lo, hi = fa, fb
         for _ in range(100000):
             lo = fa * down
-            gl = _surface_gain2(md, kd, td, lo, scaled)
+            gl = _surface_gain2(md, kd, td, lo)
             safe = safe and _safe(gl)
             if not (gl > ga and lo > 0.0):
                 break
@@ -462,7 +428,7 @@ def _first_peak_design(md, kd, td, f1, scan, tol, scaled, work):
         lo, hi = fa, fb
         p = 2
         found = False
-        while p < points and not scaled:  # the window, SCAN_CHUNK frequencies at a time
+        while p < points:  # the window, SCAN_CHUNK frequencies at a time
             count = min(SCAN_CHUNK, points - p)
             _chunk_gains2(md, kd, td, f1, scan, p, count, work)
             for c in range(count):
@@ -480,7 +446,7 @@ def _first_peak_design(md, kd, td, f1, scan, tol, scaled, work):
             if found:
                 break
             hi = f1 * scan[q] if q < points else fb * up
-            gc = _surface_gain2(md, kd, td, hi, scaled)
+            gc = _surface_gain2(md, kd, td, hi)
             safe = safe and _safe(gc)
             if not gc > gb:
                 break
@@ -489,8 +455,8 @@ def _first_peak_design(md, kd, td, f1, scan, tol, scaled, work):
     golden = (math.sqrt(5.0) - 1.0) / 2.0
     x1 = hi - golden * (hi - lo)
     x2 = lo + golden * (hi - lo)
-    ga = _surface_gain2(md, kd, td, x1, scaled)
-    gb = _surface_gain2(md, kd, td, x2, scaled)
+    ga = _surface_gain2(md, kd, td, x1)
+    gb = _surface_gain2(md, kd, td, x2)
     for _ in range(400):
         if not (hi - lo >= tol and x1 < x2):
             break
@@ -503,13 +469,13 @@ def _first_peak_design(md, kd, td, f1, scan, tol, scaled, work):
             lo, x1, ga = x1, x2, gb
             x2 = lo + golden * (hi - lo)
             x = x2
-        g = _surface_gain2(md, kd, td, x, scaled)
+        g = _surface_gain2(md, kd, td, x)
         if left:
             ga = g
         else:
             gb = g
     fr = 0.5 * (lo + hi)
-    g = _surface_gain2(md, kd, td, fr, scaled)
+    g = _surface_gain2(md, kd, td, fr)
     return fr, math.sqrt(g), safe and _safe(g)
 
 
@@ -523,14 +489,11 @@ def first_peak(m, kinv, tau, scan, tol, fr, peak, f1, d0, d1):
     ``peak``, ``f1``.
     """
     work = np.empty((7, SCAN_CHUNK))
-    unscaled = d0 > d1  # False, typed as a run-time boolean: one compiled version serves both
     for d in range(d0, d1):
         md, kd, td = m[d], kinv[d], tau[d]
         f1[d] = first_natural_frequency(md, kd)
-        a, g, safe = _first_peak_design(md, kd, td, f1[d], scan, tol, unscaled, work)
-        if not safe:
-            a, g, safe = _first_peak_design(md, kd, td, f1[d], scan, tol, not unscaled, work)
-        fr[d] = a
+        a, g, safe = _first_peak_design(md, kd, td, f1[d], scan, tol, work)
+        fr[d] = a if safe else np.nan  # NaN: the caller redoes the design (numpy engine)
         peak[d] = g
 
 

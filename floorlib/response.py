@@ -286,6 +286,17 @@ def resonance(
         fr, peak, f1 = (np.empty(m.shape[0]) for _ in range(3))
         args = (m, kinv, tau, scan, float(tol), fr, peak, f1)
         kern.run(kern.first_peak, m.shape[0], m.size * scan.size, *args)
+        redo = np.flatnonzero(np.isnan(fr))  # a gain out of the kernel's safe range (long
+        if redo.size:  # chains): those designs by the numpy engine (overflow-safe ratios)
+            sub = Floor(
+                *(
+                    np.reshape(a, (-1, floor.n))[redo]
+                    for a in (floor.masses, floor.stiffness, floor.damping)
+                ),
+                floor.mass_names,
+                floor.link_names,
+            )
+            fr[redo], peak[redo] = resonance(sub, tol, window, points, engine="numpy")
         return fr.reshape(floor.shape), peak.reshape(floor.shape)
     f1 = modes_first_frequency(floor)
     grid = f1[..., None] * scan

@@ -119,9 +119,10 @@ def surface_summaries(
         redo = np.flatnonzero(flags)  # values out of the kernel's safe range: the scaled path
         if redo.size:
             sub = Floor(
-                m[redo],
-                1.0 / kinv[redo],
-                tau[redo] / kinv[redo],
+                *(
+                    np.reshape(a, (-1, floor.n))[redo]
+                    for a in (floor.masses, floor.stiffness, floor.damping)
+                ),
                 floor.mass_names,
                 floor.link_names,
             )

@@ -70,3 +70,24 @@ def test_bad_input_is_a_clear_error():
         surface_summaries(floor, [1.0, 2.0], base_rms=-1.0)
     with pytest.raises(ValueError, match="quantity = 'jerk'"):
         surface_summaries(floor, [1.0, 2.0], "jerk")
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+def test_long_chain_summaries_equal_reductions_of_the_safe_response(engine):
+    # 100 masses up to 10 kHz: the kernel's unscaled values leave its range, the design is
+    # redone on the overflow-safe path; reductions of fl.transmissibility (tested against a
+    # 40-digit reference in test_fast_path) are the independent check
+    rng = np.random.default_rng(4)
+    n = 100
+    floor = fl.chain(
+        10 ** rng.uniform(0.5, 3, (2, n)),
+        10 ** rng.uniform(4, 7.5, (2, n)),
+        10 ** rng.uniform(0, 3.5, (2, n)),
+    )
+    f = np.geomspace(0.01, 1e4, 300)
+    s = surface_summaries(floor, f, band=(100.0, 1e4), engine=engine)
+    G = fl.transmissibility(floor, f, output="surface", magnitude=True)
+    assert np.min(G) < 1e-200  # the range the unscaled kernel cannot hold
+    np.testing.assert_allclose(s.peak, G.max(axis=-1), rtol=1e-12)
+    np.testing.assert_allclose(s.band_max, G[:, f >= 100.0].max(axis=-1), rtol=1e-12)
+    np.testing.assert_allclose(s.weighted_rms, fl.comfort.weighted_rms(G, f), rtol=1e-12)
