@@ -244,8 +244,10 @@ def resonance(
     from 1 at 0 Hz, so a peak lies below); where it still rises at the window's end, it goes
     on up (the gain tends to 0 at high frequency). So every chain with positive parameters
     has a result. With the numba engine each design computes its first natural frequency,
-    scan and search in compiled code (threads over designs, no grid-sized temporaries); the
-    numpy engine runs them vectorised over the grid (``eigvalsh`` for the natural frequency).
+    scan and search in compiled code (threads over designs, no grid-sized temporaries); a
+    design whose gains leave the kernel's unscaled range (long chains far above their first
+    mode) is redone by the numpy engine, which runs the same search vectorised over the grid
+    with overflow-safe link ratios (``eigvalsh`` for the natural frequency).
 
     Parameters
     ----------
