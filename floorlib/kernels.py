@@ -201,7 +201,6 @@ def _response_rows(m, kinv, tau, w, power, surface, out, d0, d1, o0, flags):
     Gi = np.empty(BLOCK)
     Pr = np.empty(BLOCK)
     Pi = np.empty(BLOCK)
-    ok = np.empty(BLOCK, np.bool_)
     for d in range(d0, d1):
         md, kd, td = m[d], kinv[d], tau[d]
         for j0 in range(0, nf, BLOCK):
@@ -230,12 +229,13 @@ def _response_rows(m, kinv, tau, w, power, surface, out, d0, d1, o0, flags):
                     s = wj * wj * mb
                     Gr[jj] = gr - zi * gi + s * nyr
                     Gi[jj] = gi + zi * gr + s * nyi
+            good = 0
             for jj in range(nb_):  # P = (j w)^power / Yt_base; the base in range?
                 yr = Yr[0, jj]
                 yi = Yi[0, jj]
                 q = yr * yr + yi * yi
                 a = abs(yr) + abs(yi) + abs(Gr[jj]) + abs(Gi[jj])
-                ok[jj] = a < BIG and q > TINY  # False for inf and NaN too
+                good += (a < BIG) & (q > TINY)  # False for inf and NaN too
                 inv = 1.0 / q
                 cr, ci = _power_factor(w[j0 + jj], power)
                 Pr[jj] = (cr * yr + ci * yi) * inv
@@ -253,18 +253,15 @@ def _response_rows(m, kinv, tau, w, power, surface, out, d0, d1, o0, flags):
                         qi = Yi[i + 1, jj]
                         Yr[i + 1, jj] = pr * qr - pi * qi
                         Yi[i + 1, jj] = pr * qi + pi * qr
-            bad = 0
+                    elif i == n - 1:  # the surface: stored as it is formed (contiguous in j)
+                        _store(out, d - o0, j0 + jj, 0, pr, pi)
             for jj in range(nb_):  # the product at the top in range? (False for inf, NaN)
-                ok[jj] = ok[jj] and abs(Pr[jj]) + abs(Pi[jj]) < BIG
-                bad += not ok[jj]
-            if surface:  # contiguous writes: out[d, j0:j0 + nb_, 0], then out[d, j, :]
-                for jj in range(nb_):
-                    _store(out, d - o0, j0 + jj, 0, Pr[jj], Pi[jj])
-            else:
+                good += abs(Pr[jj]) + abs(Pi[jj]) < BIG
+            if not surface:  # contiguous writes: out[d, j, :]
                 for jj in range(nb_):
                     for i in range(n):
                         _store(out, d - o0, j0 + jj, i, Yr[i + 1, jj], Yi[i + 1, jj])
-            if bad:  # rare: the caller recomputes this design with response_scaled
+            if good < 2 * nb_:  # rare: the caller recomputes this design with response_scaled
                 flags[d] = 1
 
 
