@@ -21,7 +21,7 @@ PKG = ROOT / "floorlib"
 ALLOWED = {("floorlib/__init__.py", "__getattr__", "floorlib.paper")}
 #: perf.py (benchmarks against this paper's floor) moves to tools/ in issue 14; until that
 #: lands it is the one core file allowed to import floorlib.paper. Remove this when it moved.
-PENDING_MOVE = {"floorlib/perf.py"}
+PENDING_MOVE: set[str] = set()  # modules on their way out of the package (none now)
 
 
 def _module_name(path: Path) -> str:

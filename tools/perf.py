@@ -1,0 +1,567 @@
+"""Performance comparisons of the response computation (used by ``tools/benchmark.py`` and the
+book's "Computing it fast" section; moved out of floorlib, issue 11). Import it from the
+repository root as ``from tools import perf``.
+
+Each comparison computes the same thing -- ``Y_i / Y_0`` of every mass of a grid of designs at
+many frequencies -- three ways: floorlib (:func:`floorlib.transmissibility`), python-control
+(``frequency_response`` of a state-space model, one design at a time), and a batched dense
+``numpy.linalg.solve`` (:func:`floorlib.transmissibility_dense`). The slow ones run on a subset
+of the designs and are extrapolated per design; every figure is the median of ``repeats`` runs.
+Timings, not results, are what this module returns: the equality of the three is checked by
+:func:`check_same_system` and by the tests.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import resource
+import statistics
+import subprocess
+import sys
+import time
+import tracemalloc
+
+import numpy as np
+
+from floorlib import kernels
+from floorlib.floor import Floor, chain
+from floorlib.model import chain_matrices
+from floorlib.paper import paper_floor
+from floorlib.response import resonance, transmissibility, transmissibility_dense
+
+
+def design_grid(n_era: int = 100, n_mp: int = 100, variant: int = 2) -> Floor:
+    """The benchmark's grid of variant-2 designs: Era 4..20 absorbers/m^2 x mp 100..450 kg."""
+    era = np.linspace(4.0, 20.0, n_era)
+    mp = np.linspace(100.0, 450.0, n_mp)
+    return paper_floor(variant=variant, Era=era[:, None], mp=mp[None, :])
+
+
+def frequencies(nf: int = 2000) -> np.ndarray:
+    """``nf`` frequencies from 1 to 100 Hz."""
+    return np.linspace(1.0, 100.0, nf)
+
+
+def state_space(floor: Floor):
+    """python-control state-space model of one design: input y0, outputs the n displacements.
+
+    With ``v = q' - M^-1 b0 y0`` as state (it removes the input derivative ``b0 y0'``):
+    ``q' = v + M^-1 b0 y0``, ``v' = M^-1 (c0 y0 - C q - B (v + M^-1 b0 y0))``.
+    """
+    import control
+
+    M, B, C, b0, c0 = chain_matrices(floor)
+    n = floor.n
+    Minv = np.diag(1.0 / np.diag(M))
+    g = Minv @ b0
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ C, -Minv @ B]])
+    Bu = np.concatenate([g, Minv @ (c0 - B @ g)])[:, None]
+    Cy = np.hstack([np.eye(n), np.zeros((n, n))])
+    return control.ss(A, Bu, Cy, np.zeros((n, 1)))
+
+
+def control_response(floor: Floor, f: np.ndarray) -> np.ndarray:
+    """``Y_i / Y_0`` of one design by python-control, shape ``(nf, n)``."""
+    import control
+
+    resp = control.frequency_response(state_space(floor), 2 * np.pi * f)
+    return np.asarray(resp.complex)[:, 0, :].T
+
+
+def check_same_system(floor: Floor, f: np.ndarray) -> dict:
+    """Largest relative differences of python-control and the dense solve from floorlib."""
+    one = floor[(0,) * len(floor.shape)]
+    H = transmissibility(one, f)
+    rel = lambda X: float(np.max(np.abs(X - H) / np.abs(H)))  # noqa: E731
+    return {
+        "control_vs_floorlib": rel(control_response(one, f)),
+        "dense_vs_floorlib": rel(transmissibility_dense(one, f)),
+    }
+
+
+def _median_time(fn, repeats: int) -> tuple[float, list[tuple[float, float]]]:
+    """Median wall time of ``repeats`` calls, and every (wall, CPU of this process) pair.
+
+    CPU over wall tells how much of the machine the run had (2.0: both cores of two).
+    """
+    runs = []
+    for _ in range(repeats):
+        t, c = time.perf_counter(), time.process_time()
+        fn()
+        runs.append((time.perf_counter() - t, time.process_time() - c))
+    return statistics.median(w for w, _ in runs), runs
+
+
+def _subset(floor: Floor, count: int) -> Floor:
+    """The first ``count`` designs of a grid, as a flat grid."""
+    m, k, b = (
+        np.reshape(a, (-1, floor.n))[:count] for a in (floor.masses, floor.stiffness, floor.damping)
+    )
+    return Floor(m, k, b, floor.mass_names, floor.link_names)
+
+
+def run(
+    n_era: int = 100,
+    n_mp: int = 100,
+    nf: int = 2000,
+    repeats: int = 5,
+    control_designs: int = 5,
+    dense_designs: int = 200,
+    numpy_designs: int = 500,
+    resonance_tol: float = 0.01,
+    memory: bool = True,
+) -> dict:
+    """Time the comparisons; returns a JSON-ready dict (seconds, points/s, bytes)."""
+    grid = design_grid(n_era, n_mp)
+    f = frequencies(nf)
+    nd = int(np.prod(grid.shape))
+    points = nd * nf
+    out_bytes = points * grid.n * 16
+    transmissibility(_subset(grid, 2), f[:3])  # load the compiled kernels
+    resonance(_subset(grid, 2))
+    res: dict = {"designs": nd, "frequencies": nf, "masses": grid.n, "repeats": repeats}
+    res["output_bytes"] = out_bytes
+
+    def entry(name, seconds, designs_timed, times):
+        scale = nd / designs_timed
+        res[name] = {
+            "seconds": seconds * scale,
+            "seconds_measured": seconds,
+            "designs_timed": designs_timed,
+            "extrapolated": designs_timed != nd,
+            "runs": times,
+            "points_per_second": points / (seconds * scale),
+            "designs_per_second": nd / (seconds * scale),
+        }
+
+    # the floor under (a): a fresh array of the output's size, allocated and written once
+    t, ts = _median_time(lambda: np.ones(grid.shape + (nf, grid.n), complex), repeats)
+    entry("a_allocation_floor", t, nd, ts)
+    # (a) floorlib, complex128, every mass, a fresh output array each call
+    t, ts = _median_time(lambda: transmissibility(grid, f), repeats)
+    entry("a_floorlib", t, nd, ts)
+    buf = np.empty(grid.shape + (nf, grid.n), complex)
+    t, ts = _median_time(lambda: transmissibility(grid, f, out=buf), repeats)
+    entry("a_floorlib_reused_out", t, nd, ts)
+    buf = None  # free it before the next runs
+    t, ts = _median_time(
+        lambda: transmissibility(grid, f, output="surface", magnitude=True), repeats
+    )
+    entry("a_floorlib_surface_gain", t, nd, ts)
+    sub = _subset(grid, numpy_designs)
+    t, ts = _median_time(lambda: transmissibility(sub, f, engine="numpy"), max(repeats // 2, 1))
+    entry("a_floorlib_numpy_engine", t, sub.masses.shape[0], ts)
+    # (b) python-control, one state-space model per design
+    sub = _subset(grid, control_designs)
+    designs = [sub[i] for i in range(sub.masses.shape[0])]
+    t, ts = _median_time(lambda: [control_response(d, f) for d in designs], max(repeats // 2, 1))
+    entry("b_control", t, len(designs), ts)
+    # (c) batched dense solve
+    sub = _subset(grid, dense_designs)
+    t, ts = _median_time(lambda: transmissibility_dense(sub, f), max(repeats // 2, 1))
+    entry("c_dense", t, sub.masses.shape[0], ts)
+    # (d) resonance over the grid
+    t, ts = _median_time(lambda: resonance(grid, tol=resonance_tol), repeats)
+    entry("d_resonance", t, nd, ts)
+    res["d_resonance"]["tol"] = resonance_tol
+    t, ts = _median_time(lambda: resonance(grid), repeats)
+    entry("d_resonance_default_tol", t, nd, ts)
+    res["d_resonance_default_tol"]["tol"] = 1e-4
+    t, ts = _median_time(
+        lambda: resonance(grid, tol=resonance_tol, engine="numpy"), max(repeats // 2, 1)
+    )
+    entry("d_resonance_numpy_engine", t, nd, ts)
+    a = res["a_floorlib"]["seconds"]
+    res["ratios"] = {
+        "control_over_floorlib": res["b_control"]["seconds"] / a,
+        "dense_over_floorlib": res["c_dense"]["seconds"] / a,
+        "numpy_engine_over_floorlib": res["a_floorlib_numpy_engine"]["seconds"] / a,
+    }
+    res["same_system"] = check_same_system(grid, f[:: max(nf // 200, 1)])
+    if memory:
+        res["memory"] = peak_memory(n_era, n_mp, nf)
+    res["machine"] = machine()
+    return res
+
+
+def traced_peak(grid: Floor, f: np.ndarray) -> int:
+    """Peak bytes numpy allocates during one ``transmissibility`` call (tracemalloc)."""
+    tracemalloc.start()
+    tracemalloc.reset_peak()
+    H = transmissibility(grid, f)
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    del H
+    return peak
+
+
+_CHILD = """
+import json, resource, sys
+import numpy as np, psutil, floorlib as fl
+grid = fl.paper_floor(variant=2, Era=np.linspace(4.0, 20.0, {n_era})[:, None],
+                      mp=np.linspace(100.0, 450.0, {n_mp})[None, :])
+f = np.linspace(1.0, 100.0, {nf})
+fl.transmissibility(grid[:20, :20], f)  # parallel kernel and threads up, before the baseline
+before = psutil.Process().memory_info().rss
+H = fl.transmissibility(grid, f)
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+json.dump({{"rss_before": before, "maxrss": peak, "output": H.nbytes}}, sys.stdout)
+"""
+
+
+def peak_memory(n_era: int, n_mp: int, nf: int) -> dict:
+    """Peak memory of (a): tracemalloc here, and the peak resident size of a fresh process."""
+    grid, f = design_grid(n_era, n_mp), frequencies(nf)
+    traced = traced_peak(grid, f)
+    child = subprocess.run(
+        [sys.executable, "-c", _CHILD.format(n_era=n_era, n_mp=n_mp, nf=nf)],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    r = json.loads(child.stdout)
+    out = r["output"]
+    return {
+        "output_bytes": out,
+        "tracemalloc_peak_bytes": traced,
+        "tracemalloc_peak_over_output": traced / out,
+        "rss_peak_increase_bytes": r["maxrss"] - r["rss_before"],
+        "rss_peak_increase_over_output": (r["maxrss"] - r["rss_before"]) / out,
+    }
+
+
+def compile_times() -> dict:
+    """First-call cost in fresh processes: numba cache empty (compile) and warm (load).
+
+    The first use of every kernel the book uses: the complex response, the surface magnitude,
+    the resonance and the summaries. Wall and CPU seconds of this process (the machine is
+    shared: CPU says what the work cost, wall what it took).
+    """
+    import tempfile
+
+    code = (
+        "import time\n"
+        "def clock(): return time.perf_counter(), time.process_time()\n"
+        "t0 = clock(); import numpy as np, floorlib as fl; from floorlib import kernels\n"
+        "from floorlib.summaries import surface_summaries\n"
+        "t1 = clock(); floor = fl.paper_floor(variant=2)\n"
+        "fl.transmissibility(floor, [1.0]); t2 = clock()\n"
+        "fl.transmissibility(floor, [1.0], output='surface', magnitude=True); t3 = clock()\n"
+        "fl.resonance(floor); t4 = clock()\n"
+        "surface_summaries(floor, [1.0, 2.0]); t5 = clock()\n"
+        "ts = [t0, t1, t2, t3, t4, t5]\n"
+        "print(*[b[i] - a[i] for a, b in zip(ts, ts[1:]) for i in (0, 1)])\n"
+    )
+    names = ("import", "first_transmissibility", "first_surface_gain", "first_resonance")
+    names += ("first_summaries",)
+    out = {}
+    with tempfile.TemporaryDirectory() as cache:
+        for label in ("cold_cache", "warm_cache"):
+            env = dict(os.environ, NUMBA_CACHE_DIR=cache)
+            p = subprocess.run(
+                [sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env
+            )
+            v = list(map(float, p.stdout.split()))
+            out[label] = {name: v[2 * i] for i, name in enumerate(names)}
+            out[label]["cpu"] = {name: v[2 * i + 1] for i, name in enumerate(names)}
+            out[label]["kernels_total"] = sum(v[2 * i] for i in range(1, len(names)))
+            out[label]["kernels_total_cpu"] = sum(v[2 * i + 1] for i in range(1, len(names)))
+    return out
+
+
+def machine() -> dict:
+    """Where and when: CPU, cores, load, versions."""
+    import numba
+
+    try:
+        import control
+
+        control_version = control.__version__
+    except ImportError:  # pragma: no cover
+        control_version = None
+    cpu = platform.processor()
+    try:
+        with open("/proc/cpuinfo") as fh:
+            cpu = next(line.split(":", 1)[1].strip() for line in fh if "model name" in line)
+    except (OSError, StopIteration):
+        pass
+    return {
+        "cpu": cpu,
+        "cores": os.cpu_count(),
+        "load_average": os.getloadavg(),
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "numba": numba.__version__,
+        "control": control_version,
+        "max_rss_bytes": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024,
+        "date_utc": time.strftime("%Y-%m-%d %H:%M", time.gmtime()),
+    }
+
+
+# --- issue 14: the targets, each a ratio measured side by side in this run -------------------
+
+
+def _baseline():
+    """Today's kernels (before issue 14), ``tools/baseline_kernels.py``."""
+    import importlib.util
+    from pathlib import Path
+
+    name = "floorlib_baseline_kernels"
+    if name not in sys.modules:
+        path = Path(__file__).with_name("baseline_kernels.py")
+        spec = importlib.util.spec_from_file_location(name, path)
+        mod = importlib.util.module_from_spec(spec)
+        sys.modules[name] = mod  # numba's cache looks the module up by name
+        spec.loader.exec_module(mod)
+    return sys.modules[name]
+
+
+def _threaded(fn, a, *rest):
+    """``fn(part_of_a, ...)`` over ``kernels.threads()`` parts of ``a`` along axis 0, in threads."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    nt = kernels.threads()
+    edges = [a.shape[0] * t // nt for t in range(nt + 1)]
+    parts = [
+        tuple(x[edges[t] : edges[t + 1]] if isinstance(x, np.ndarray) else x for x in (a, *rest))
+        for t in range(nt)
+    ]
+    with ThreadPoolExecutor(nt) as pool:
+        list(pool.map(lambda p: fn(*p), parts))
+
+
+def _side_by_side(fns: dict, repeats: int) -> dict:
+    """Median wall time of each function, the functions run in turn in every round.
+
+    Interleaving makes the ratios fair on a shared machine: a burst of load hits all of them.
+    """
+    runs = {k: [] for k in fns}
+    for _ in range(repeats):
+        for k, fn in fns.items():
+            t, c = time.perf_counter(), time.process_time()
+            fn()
+            runs[k].append((time.perf_counter() - t, time.process_time() - c))
+    return {k: {"seconds": statistics.median(w for w, _ in r), "runs": r} for k, r in runs.items()}
+
+
+def _target(value, limit, below=True, what=""):
+    return {
+        "ratio": value,
+        "limit": limit,
+        "holds": bool(value <= limit if below else value >= limit),
+        "what": what,
+    }
+
+
+def _long_chain_check(n: int = 100, frequencies: int = 5, seed: int = 1) -> dict:
+    """Non-finite fraction before/after at chain length ``n``; worst error vs mpmath (sample)."""
+    import mpmath as mp
+
+    rng = np.random.default_rng(seed)
+    m, k, b = (
+        10 ** rng.uniform(0.5, 3, n),
+        10 ** rng.uniform(4, 7.5, n),
+        10 ** rng.uniform(0, 3.5, n),
+    )
+    floor = chain(m, k, b)
+    f = np.geomspace(0.01, 1e4, 200)
+    old = _baseline().transmissibility(floor, f)
+    new = transmissibility(floor, f)
+    mp.mp.dps = 40
+    worst = 0.0
+    for jf in np.linspace(0, f.size - 1, frequencies).astype(int):
+        w = 2 * mp.pi * mp.mpf(f[jf])
+        z = [mp.mpf(k[i]) + 1j * w * mp.mpf(b[i]) for i in range(n)]
+        dg = [z[i] + (z[i + 1] if i + 1 < n else 0) - w * w * mp.mpf(m[i]) for i in range(n)]
+        c, d = [mp.mpc(0)] * n, [mp.mpc(0)] * n
+        for i in range(n):
+            den = dg[i] + (z[i] * c[i - 1] if i else 0)
+            c[i] = -z[i + 1] / den if i + 1 < n else 0
+            d[i] = ((z[0] if i == 0 else 0) + (z[i] * d[i - 1] if i else 0)) / den
+        y = d[-1]
+        for i in range(n - 1, -1, -1):
+            if i < n - 1:
+                y = d[i] - c[i] * y
+            a = abs(y)
+            if 1e-290 < a < 1e290:
+                h = complex(new[jf, i])
+                worst = max(worst, float(abs(mp.mpc(h.real, h.imag) - y) / a))
+    return {
+        "n": n,
+        "baseline_nonfinite_fraction": float(np.mean(~np.isfinite(old))),
+        "nonfinite_fraction": float(np.mean(~np.isfinite(new))),
+        "worst_relative_error_vs_mpmath": worst,
+    }
+
+
+def targets(
+    n_era: int = 100,
+    n_mp: int = 100,
+    nf: int = 2000,
+    repeats: int = 5,
+    resonance_designs: int = 100_000,
+    startup: bool = True,
+) -> dict:
+    """Issue 14's targets: every ratio measured side by side (interleaved medians) in one run."""
+    base = _baseline()
+    grid = design_grid(n_era, n_mp)
+    f = frequencies(nf)
+    shape = grid.shape + (nf, grid.n)
+    small = _subset(grid, 2)
+    for mod in (base, None):  # compile / load both before timing
+        (mod.transmissibility if mod else transmissibility)(small, f[:3])
+        (mod.transmissibility if mod else transmissibility)(
+            small,
+            f[:3],
+            "surface" if mod else "displacement",
+            *(() if mod else ("surface",)),
+            magnitude=True,
+        )
+        (mod.resonance if mod else resonance)(small)
+    t, bitwise, diff = _into_out(base, grid, f, repeats)
+
+    def fresh_floor():
+        a = np.empty(shape, complex)
+        _threaded(lambda part: np.copyto(part, 1.0), a)
+        return a
+
+    t.update(
+        _side_by_side(
+            {
+                "fresh_floor": fresh_floor,
+                "fresh": lambda: transmissibility(grid, f),
+                "baseline_fresh": lambda: base.transmissibility(grid, f),
+            },
+            repeats,
+        )
+    )
+    side = int(round(np.sqrt(resonance_designs)))
+    rgrid = design_grid(side, side)
+    t.update(
+        _side_by_side(
+            {
+                "resonance": lambda: resonance(rgrid),
+                "baseline_resonance": lambda: base.resonance(rgrid),
+            },
+            repeats,
+        )
+    )
+    sec = {k: v["seconds"] for k, v in t.items()}
+    res = {
+        "designs": int(np.prod(grid.shape)),
+        "frequencies": nf,
+        "masses": grid.n,
+        "repeats": repeats,
+        "resonance_designs": side * side,
+        "timings": t,
+        "equal_to_baseline": {"bitwise": bitwise, "max_relative_difference": diff},
+    }
+    tg = {
+        "1_out_over_copyto": _target(
+            sec["out"] / sec["copyto"],
+            1.3,
+            what="full output into out= / np.copyto of that array (same threads)",
+        ),
+        "1_fresh_over_allocation": _target(
+            sec["fresh"] / sec["fresh_floor"],
+            1.2,
+            what="default call (fresh output) / allocate and fill a fresh array (same threads)",
+        ),
+        "1_surface_over_copyto": _target(
+            sec["surface"] / sec["surface_copyto"],
+            1.5,
+            what="surface |H| into out= / np.copyto of that array",
+        ),
+        "1_equal_to_today": _target(
+            0.0 if bitwise else diff, 1e-13, what="max relative difference from today's kernels"
+        ),
+        "4_resonance_speedup": _target(
+            sec["baseline_resonance"] / sec["resonance"],
+            1.6,
+            below=False,
+            what=f"today's fl.resonance / new, {side * side} designs",
+        ),
+    }
+    res["speedups"] = {
+        "out": sec["baseline_out"] / sec["out"],
+        "fresh": sec["baseline_fresh"] / sec["fresh"],
+        "surface": sec["baseline_surface"] / sec["surface"],
+    }
+    lc = _long_chain_check()
+    res["long_chain"] = lc
+    tg["2_long_chain_error"] = _target(
+        max(
+            lc["worst_relative_error_vs_mpmath"],
+            lc["nonfinite_fraction"] * np.inf if lc["nonfinite_fraction"] else 0.0,
+        ),
+        1e-10,
+        what=f"n = {lc['n']}: worst relative error vs mpmath, all finite (today {100 * lc['baseline_nonfinite_fraction']:.0f} % non-finite)",
+    )
+    res["summaries_memory"] = _summaries_memory(grid, f)
+    sm = res["summaries_memory"]
+    tg["5_summaries_memory_over_designs"] = _target(
+        sm["peak_bytes_per_design"],
+        1024.0,
+        what=f"peak bytes per design of the summaries ({sm['designs']} designs x {nf} frequencies; the gain array alone: {8 * nf} bytes per design)",
+    )
+    if startup:
+        c = compile_times()
+        res["compile"] = c
+        tg["3_cold_start_seconds"] = _target(
+            c["cold_cache"]["kernels_total"],
+            3.0,
+            what="first use of every kernel, empty numba cache [s, wall]",
+        )
+        tg["3_warm_start_seconds"] = _target(
+            c["warm_cache"]["kernels_total"],
+            0.5,
+            what="the same in a second process (cache) [s, wall]",
+        )
+    res["targets"] = tg
+    res["machine"] = machine()
+    return res
+
+
+def _into_out(base, grid, f, repeats):
+    """Target 1 into reused arrays: floorlib, today's kernels and np.copyto, interleaved."""
+    nf = f.size
+    shape = grid.shape + (nf, grid.n)
+    out = np.empty(shape, complex)
+    src = np.ones(shape, complex)
+    gain = np.empty(grid.shape + (nf,))
+    gsrc = np.ones(grid.shape + (nf,))
+    copy = lambda a, b: np.copyto(a, b)  # noqa: E731
+    t = _side_by_side(
+        {
+            "copyto": lambda: _threaded(copy, out, src),
+            "out": lambda: transmissibility(grid, f, out=out),
+            "baseline_out": lambda: base.transmissibility(grid, f, out=out),
+            "surface_copyto": lambda: _threaded(copy, gain, gsrc),
+            "surface": lambda: transmissibility(
+                grid, f, output="surface", magnitude=True, out=gain
+            ),
+            "baseline_surface": lambda: base.transmissibility(grid, f, "surface", True, out=gain),
+        },
+        repeats,
+    )
+    same_out = transmissibility(grid, f)
+    same_base = base.transmissibility(grid, f)
+    diff = float(np.max(np.abs(same_out - same_base) / np.abs(same_base)))
+    bitwise = bool(np.array_equal(same_out, same_base))
+    return t, bitwise, diff
+
+
+def _summaries_memory(grid: Floor, f: np.ndarray) -> dict:
+    """Peak traced bytes of :func:`floorlib.summaries.surface_summaries` over a grid."""
+    from floorlib.summaries import surface_summaries
+
+    surface_summaries(_subset(grid, 2), f)
+    tracemalloc.start()
+    tracemalloc.reset_peak()
+    surface_summaries(grid, f, band=(4.0, 8.0))
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    nd = int(np.prod(grid.shape))
+    return {"designs": nd, "peak_bytes": peak, "peak_bytes_per_design": peak / nd}
