@@ -73,3 +73,4 @@ sphinx:
     nitpick_ignore_regex:
       - [py:class, "(?!floorlib\\.).*"]
       - [py:data, "REDUCTION_RANGES"]   # floorlib.paper.scorecard.joint_miss names an undocumented constant
+      - [py:(func|mod|exc|meth|obj), "(scipy|numpy|matplotlib|pint|pandas|yaml|myst_nb)(\\..*)?"]   # other packages' API (no intersphinx offline)

@@ -3,7 +3,7 @@
 The core models any chain (:func:`chain`): responses, modes, time responses, bench
 identification, ISO 2631-1 comfort, design search, sensitivities. The paper this library
 was written for lives in :mod:`floorlib.paper`; its floor is reachable here as
-:func:`paper_floor` (imported on first use). Submodules load on first access, so
+:func:`~floorlib.paper.floor.paper_floor` (imported on first use). Submodules load on first access, so
 ``import floorlib`` stays cheap (no matplotlib, no scipy.optimize).
 
 >>> import floorlib as fl

@@ -1,7 +1,7 @@
 """Design search: the admissible range of one design variable.
 
 Two kinds of criterion. *Resonance avoidance* (:func:`admissible_range`): the first
-resonance stays out of forbidden frequency bands. *Isolation* (:func:`limit_range`): a
+resonance stays out of forbidden frequency bands. *Isolation* (:func:`~floorlib.design.limit_range`): a
 worst-case response measure over all operating conditions stays at or below a limit, e.g.
 the floor must not amplify the dangerous tones, ``max |Y_p/Y_0| <= 1`` at 7.5 Hz and 38 Hz
 for every load and rubber temperature (:func:`floorlib.paper.design.floor_gain_fn` binds it to the paper's floor), or the ISO 2631-1 weighted
@@ -322,7 +322,7 @@ def rigid_floor_density(f, cra, mass_per_area):
 
 @dataclass(frozen=True)
 class LimitRange:
-    """Result of :func:`limit_range`.
+    """Result of :func:`~floorlib.design.limit_range`.
 
     Attributes
     ----------

@@ -20,7 +20,7 @@ links' ``w^2 m / k`` and overflows double precision (n = 100 at 1 kHz: 1e300), a
 ``|H|`` (down to 1e-300) is representable. Every block checks the pair at the base and the
 product at the top (an overflow anywhere shows there as inf or NaN); a design with a frequency
 that leaves ``[2^-SHIFT, 2^SHIFT]`` is flagged and recomputed by :func:`response_scaled`
-(:func:`_point_scaled`), which carries the pair as mantissa times ``2^e``, rescaling by exact
+(``_point_scaled``), which carries the pair as mantissa times ``2^e``, rescaling by exact
 powers of two, and forms ``H`` with ``ldexp``. That kernel compiles only when first needed; where
 nothing rescales it is bitwise equal to the unscaled recursion.
 
@@ -59,7 +59,7 @@ def threads() -> int:
 def run(kernel, designs: int, work: int, *args) -> None:
     """Call ``kernel(*args, d0, d1)`` over the designs, split into one range per thread.
 
-    ``work`` (design-frequency-mass values) below :data:`PARALLEL_MIN_WORK` runs in the calling
+    ``work`` (design-frequency-mass values) below ``PARALLEL_MIN_WORK`` runs in the calling
     thread: waking threads costs more than it saves.
     """
     global _pool
@@ -480,7 +480,7 @@ def _first_peak_design(md, kd, td, f1, scan, tol, work):
 def first_peak(m, kinv, tau, scan, tol, fr, peak, f1, d0, d1):
     """First local maximum of :math:`|Y_{top}/Y_0|` per design ``d0:d1``: scan, then golden section.
 
-    The scan is ``f1 * scan`` (extended beyond it where needed, see :func:`_first_peak_design`)
+    The scan is ``f1 * scan`` (extended beyond it where needed, see ``_first_peak_design``)
     with ``f1`` the first natural frequency computed here; writes the peak frequency [Hz]
     (bracket midpoint, bracket narrower than ``tol``), the gain there and ``f1`` into ``fr``,
     ``peak``, ``f1``.

@@ -2,7 +2,7 @@
 
 A *reduction* is base over mass: ``Y0 / Y_i`` for displacement and ``A0 / A_i`` for
 acceleration, so a value above 1 means the floor isolates and below 1 means it amplifies.
-Two kinds, both from a :class:`floorlib.TimeResponse`:
+Two kinds, both from a :class:`~floorlib.timedomain.TimeResponse`:
 
 - steady state: amplitudes of the harmonic at the excitation frequency over the last periods.
   For a linear chain ``A_i = w^2 Y_i`` in the steady state, so the steady displacement and
@@ -116,7 +116,7 @@ def reduction(response: TimeResponse, periods: int = 5) -> Reduction:
     Parameters
     ----------
     response : TimeResponse
-        From :func:`floorlib.simulate` or :func:`floorlib.transient.exact_response`, long enough
+        From :func:`~floorlib.timedomain.simulate` or :func:`floorlib.transient.exact_response`, long enough
         for the transient to die out before the last ``periods`` periods.
     periods : int
         Periods at the end of the record used for the steady-state amplitudes.

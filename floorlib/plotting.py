@@ -1,12 +1,12 @@
 """Generic drawings of a chain, for any user of floorlib: they take computed results and
 return the matplotlib objects.
 
-:func:`draw_chain` (the calculation scheme of any :class:`floorlib.Floor`), :func:`plot_afr`
-(amplitude ratios already computed, e.g. by :func:`floorlib.transmissibility`) and
+:func:`draw_chain` (the calculation scheme of any :class:`~floorlib.floor.Floor`), :func:`plot_afr`
+(amplitude ratios already computed, e.g. by :func:`~floorlib.response.transmissibility`) and
 :func:`draw_map` (a labelled contour map of a grid of results), with the axis helpers they use.
 This module imports matplotlib; ``import floorlib`` does not load it (it is imported on first
 access of ``floorlib.plotting``). The book's style and its per-figure helpers, which carry the
-paper's text, are in :mod:`floorlib.book.figures`.
+paper's text, are in ``floorlib.book.figures``.
 """
 
 from __future__ import annotations
@@ -289,7 +289,7 @@ def sci_log_axis(axis, subs=(1.0, 3.0)) -> None:
 
 
 def plot_afr(f, amplitude, names, ax=None, resonance=None, scale: str = "loglog"):
-    """Plot amplitude ratios |Y_i / Y_0| [-] of every mass against frequency, from computed values.
+    """Plot amplitude ratios ``|Y_i / Y_0|`` [-] of every mass against frequency, from computed values.
 
     Parameters
     ----------
@@ -302,7 +302,7 @@ def plot_afr(f, amplitude, names, ax=None, resonance=None, scale: str = "loglog"
     ax : matplotlib Axes, optional
         A new figure if omitted.
     resonance : (float, float), optional
-        ``(fr [Hz], peak [-])`` to mark (e.g. from :func:`floorlib.resonance`).
+        ``(fr [Hz], peak [-])`` to mark (e.g. from :func:`~floorlib.response.resonance`).
     scale : {"loglog", "semilogx", "linear"}
         Axis scaling.
 

@@ -6,7 +6,7 @@ The normalised (logarithmic) sensitivity of an output ``y`` to a parameter ``p``
 
 the percentage change of ``y`` per percent change of ``p``. It is computed by central
 differences in log space, ``(ln y(p e^h) - ln y(p e^-h)) / 2h``, for the first resonance
-``fr`` and the peak ``|Y_top/Y_0|`` of :func:`floorlib.resonance`, with respect to every
+``fr`` and the peak ``|Y_top/Y_0|`` of :func:`~floorlib.response.resonance`, with respect to every
 parameter of a design point. The model is any callable ``model(**point) -> Floor``: the
 paper's floor and its parameter file are one such model (:mod:`floorlib.paper.sensitivity`
 binds them).

@@ -69,7 +69,7 @@ def surface_summaries(
     f : array_like, shape (nf,)
         Frequencies [Hz], >= 0 (the lines of the spectrum for the weighted r.m.s.).
     quantity : {"displacement", "velocity", "acceleration"}
-        What ``peak`` and ``band_max`` measure, as in :func:`floorlib.transmissibility`
+        What ``peak`` and ``band_max`` measure, as in :func:`~floorlib.response.transmissibility`
         (``|Y_top/Y_0|`` [-], ``|j w Y_top/Y_0|`` [1/s], ``|w^2 Y_top/Y_0|`` [1/s^2]).
     band : (float, float)
         ``band_max`` is the largest gain at the frequencies of ``f`` in ``[band[0], band[1]]``

@@ -7,13 +7,13 @@ states plus a free vibration that matches the initial state:
     x(t) = x_p(t) + V exp(L (t - t_s)) V^-1 (x(t_s) - x_p(t_s)),      x = (q, q'),
 
 with ``x_p = sum_k Im(A_k (H_k, j w_k H_k) e^{j w_k t})``, ``H_k`` from
-:func:`floorlib.transmissibility`, and ``A = V L V^-1`` the eigen-decomposition of the
+:func:`~floorlib.response.transmissibility`, and ``A = V L V^-1`` the eigen-decomposition of the
 first-order system matrix. The sine start ``y0 = Y0 sin(w t)`` is one piece with ``t_s = 0``,
 ``x(0) = 0``. The smooth start (:func:`floorlib.timedomain.base_motion`) is two pieces: during
 the raised-cosine ramp ``Y0 (1 - cos a t) sin(w t) / 2`` is three sines (``w`` and ``w +/- a``,
 ``a = pi f / ramp_periods``), after it the plain sine, the second piece starting from the state
 the first one reached. No time stepping: the cost is one eigen-decomposition and a matrix
-product per output time. It is an independent check of :func:`floorlib.simulate` (numerical
+product per output time. It is an independent check of :func:`~floorlib.timedomain.simulate` (numerical
 integration, as the paper did with Mathcad's Odesolve).
 """
 
@@ -71,7 +71,7 @@ def exact_response(
     Y0 : float
         Base displacement amplitude [m], > 0.
     t_end : float, optional
-        Duration [s]; default as :func:`floorlib.simulate`: 2 s or 20 periods, whichever is longer.
+        Duration [s]; default as :func:`~floorlib.timedomain.simulate`: 2 s or 20 periods, whichever is longer.
     points_per_period : int
         Output samples per period of the highest frequency present
         (:func:`floorlib.timedomain.output_times`).

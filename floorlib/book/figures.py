@@ -527,7 +527,7 @@ def plot_afr(
     scale : {"loglog", "semilogx", "linear"}
         Axis scaling; ``"semilogx"`` is lin-log (linear |Y/Y0| over log f).
     mark_resonance : bool
-        Mark the first resonance of the floor surface (:func:`floorlib.resonance`).
+        Mark the first resonance of the floor surface (:func:`~floorlib.response.resonance`).
     title : str, optional
     legend : bool
         Draw the legend in the axes (False: leave it to :func:`legend_below`).

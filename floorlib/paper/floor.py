@@ -1,8 +1,8 @@
 """The paper's floor: its elements turned into a lumped chain by eq. 1-7 and 19-20.
 
 The parameter file (``data/floor_parameters.yml``, shipped as package data) gives every
-specific (per-area) value with its unit and source; :func:`paper_floor` turns the chosen
-variant into a :class:`floorlib.Floor` with :func:`lumped_mass` and :func:`lumped_link`.
+specific (per-area) value with its unit and source; :func:`~floorlib.paper.floor.paper_floor` turns the chosen
+variant into a :class:`~floorlib.floor.Floor` with :func:`lumped_mass` and :func:`lumped_link`.
 """
 
 from __future__ import annotations
@@ -29,7 +29,7 @@ def lumped_mass(element: str, p: dict):
     element : {"beams", "plywood", "load"}
         The layer.
     p : dict
-        Parameter values in SI units by name (see :data:`EXPECTED_UNITS`).
+        Parameter values in SI units by name (see ``EXPECTED_UNITS``).
 
     Returns
     -------
@@ -53,7 +53,7 @@ def lumped_link(element: str, p: dict):
     element : {"absorbers", "membrane_strips", "membrane_layer", "covering"}
         The layer.
     p : dict
-        Parameter values in SI units by name (see :data:`EXPECTED_UNITS`).
+        Parameter values in SI units by name (see ``EXPECTED_UNITS``).
 
     Returns
     -------

@@ -233,7 +233,7 @@ def floor_grid(x, variant: int = 2) -> Floor:
 
 
 def model_values(x, variant: int = 2) -> np.ndarray:
-    """What the model gives for each claim of :data:`CLAIMS`, in the claims' units.
+    """What the model gives for each claim of ``CLAIMS``, in the claims' units.
 
     The first resonance falls with the load and rises with Era, so the map's extremes (and the
     8-22 Hz region) are its corners; the largest peak is at the sparsest absorbers and the
@@ -275,7 +275,7 @@ def fit(
     Parameters
     ----------
     claims : sequence of ClaimTarget, optional
-        Default :data:`CLAIMS`, the paper's numbers.
+        Default ``CLAIMS``, the paper's numbers.
     which : sequence of int, optional
         Fit only these claims (e.g. a pair, to see whether two claims can be met together).
     n_starts : int
@@ -370,7 +370,7 @@ def identifiability(result: Fit, threshold: float = 1.0) -> dict:
 
 
 def conflicts(claims=None, n_starts: int = 4, seed: int = 0, variant: int = 2) -> np.ndarray:
-    """The best largest |residual| that each pair of claims can reach together.
+    """The best largest ``|residual|`` that each pair of claims can reach together.
 
     Returns
     -------

@@ -14,7 +14,7 @@ Three sources, read from ``data/uncertainty_ranges.yml`` and the printed bench t
   density), each uniform over its plausible range.
 
 Each function returns absolute SI values of the sampled parameters, ready to override
-:func:`floorlib.paper_floor`.
+:func:`~floorlib.paper.floor.paper_floor`.
 """
 
 from __future__ import annotations
@@ -49,7 +49,7 @@ SOURCES = ("bench", "temperature", "geometry")
 
 
 def paper_floor(**kwargs):
-    """:func:`floorlib.paper_floor`, looked up when called (it may move within the package)."""
+    """:func:`~floorlib.paper.floor.paper_floor`, looked up when called (it may move within the package)."""
     import floorlib
 
     return floorlib.paper_floor(**kwargs)
@@ -209,7 +209,7 @@ def paper_samples(
 
     Parameters
     ----------
-    variant, preset : as for :func:`floorlib.paper_floor`
+    variant, preset : as for :func:`~floorlib.paper.floor.paper_floor`
     n : int
         Number of samples.
     seed : int
