@@ -15,13 +15,13 @@ parameters:
     unit: N/m
     plausible: {min: 1.0e3, max: 1.0e7, why: "rubber mounts under railway floors are 1e4-1e6 N/m each (Table 1: 4.8e4 printed, 1.9e5 recomputed); N/m^3-sized or mm-based slips fall outside"}
     description: stiffness of one rubber shock absorber
-    source: "section 5.3 example, printed as 'Cra = 4.8e4 N/m^3'; eq. 16 and 19 define Cra in N/m per absorber, so the unit is read as N/m (Table 1 prints 47 710 N/m)"
+    source: "section 5.3 example, printed as 'Cra = 4.8·10⁴ N/m³'; eq. 16 and 19 define Cra in N/m per absorber, so the unit is read as N/m (Table 1 prints 47 710 N/m)"
   bra:
     value: 0.4e3
     unit: N*s/m
     plausible: {min: 1.0, max: 1.0e5, why: "a damping ratio 0.01-0.5 of one absorber under 10-200 kg gives 1-1e4 N s/m (Table 1: 406)"}
     description: damping coefficient of one rubber shock absorber
-    source: "section 5.3 example, printed as 'beta_ra = 0.4e3 N s/m^3'; eq. 18 and 20 define it per absorber in N s/m (Table 1 prints 406 N s/m)"
+    source: "section 5.3 example, printed as 'βra = 0.4·10³ N·s/m³'; eq. 18 and 20 define it per absorber in N s/m (Table 1 prints 406 N s/m)"
   Era:
     value: 4.0
     unit: 1/m^2
@@ -148,7 +148,7 @@ presets:
     Cam:
       value: 3.62e+8
       unit: N/m^3
-      source: "eq. 15 applied to Table 2 (m_w = 146.7 kg, T = 0.008 s) per 0.5 x 0.5 m sample area: 9.05e7 N/m / 0.25 m^2; the paper multiplies by the area (2.6e7) and the section 5.3 example uses the per-sample N/m value"
+      source: "eq. 15 applied to Table 2 (m_w = 146.7 kg, T = 0.008 s) per 0.5 x 0.5 m sample area: 9.05·10⁷ N/m / 0.25 m²; the paper multiplies by the area (2.6·10⁷) and the section 5.3 example uses the per-sample N/m value"
     bam:
       value: 1.056e+4
       unit: N*s/m^3
