@@ -74,7 +74,7 @@ def load_yaml(source: str | Path, text: str | None = None):
     ValueError: example.yml, line 2: key = 'a': expected each key once in a mapping (it is already given on line 1)
     """
     if text is None:
-        text = Path(source).read_text()
+        text = Path(source).read_text(encoding="utf-8")
     loader = UniqueKeyLoader(text)
     loader.name = str(source)
     try:
