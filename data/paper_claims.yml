@@ -311,12 +311,12 @@ claims:
   # --- conclusion 2 (p. 73) ---
   - id: C2-Cra
     claim: "Conclusion 2: absorber stiffness"
-    quote: "stiffness of the rubber shock absorber - 4.7e4 N/m"
+    quote: "stiffness of the rubber shock absorber - 4.7·10⁴ N/m"
     where: "Conclusions 2 (p. 73)"
     paper: 4.7e4
     unit: N/m
     tolerance: {abs: 500}
-    why: "half a unit of the last printed digit (0.05e4; larger than 0.5 %)"
+    why: "half a unit of the last printed digit (0.05·10⁴; larger than 0.5 %)"
     how: "eq. 16 on Table 1 (as T1-C1)"
     compute: t1_stiffness_one
     group: arithmetic
@@ -333,23 +333,23 @@ claims:
     group: arithmetic
   - id: C2-Cam
     claim: "Conclusion 2: membrane specific stiffness"
-    quote: "specific stiffness of the anti-vibration membrane - 2.6e7 N/m^3"
+    quote: "specific stiffness of the anti-vibration membrane - 2.6·10⁷ N/m³"
     where: "Conclusions 2 (p. 73)"
     paper: 2.6e7
     unit: N/m^3
     tolerance: {abs: 5.0e5}
-    why: "half a unit of the last printed digit (0.05e7)"
+    why: "half a unit of the last printed digit (0.05·10⁷)"
     how: "the sample's stiffness (T2-C) divided by its loaded area 0.5 m x 0.5 m, as eq. 5 needs; the paper multiplies by the area"
     compute: membrane_specific_stiffness
     group: arithmetic
   - id: C2-bam
     claim: "Conclusion 2: membrane specific damping"
-    quote: "the specific damping coefficient of the anti-vibration membrane is 3.5e2 N s/m^3"
+    quote: "the specific damping coefficient of the anti-vibration membrane is 3.5·10² N·s/m³"
     where: "Conclusions 2 (p. 73)"
     paper: 3.5e2
     unit: N*s/m^3
     tolerance: {abs: 5}
-    why: "half a unit of the last printed digit (0.05e2)"
+    why: "half a unit of the last printed digit (0.05·10²)"
     how: "the sample's damping (T2-B) divided by its loaded area; the paper multiplies by the area"
     compute: membrane_specific_damping
     group: arithmetic
@@ -357,30 +357,30 @@ claims:
   - id: S53-Cra
     group: arithmetic
     claim: "Section 5.3 example: absorber stiffness Cra"
-    quote: "Cra = 4.8e4 N/m^3 (per absorber: N/m)"
+    quote: "Cra = 4.8·10⁴ N/m³ (per absorber: N/m)"
     where: "Section 5.3 example (p. 70)"
     paper: 4.8e4
     unit: N/m
     tolerance: {abs: 500}
-    why: "print rule: half a unit of the last printed digit (0.05e4; larger than 0.5 %)"
+    why: "print rule: half a unit of the last printed digit (0.05·10⁴; larger than 0.5 %)"
     how: "eq. 16 on Table 1 (as T1-C1); the printed unit N/m^3 is the per-absorber N/m of eq. 16"
     compute: t1_stiffness_one
     inference: "that the paper's Fig. 7-9 were computed with this list, not only the one 'example' it introduces. Evidence: the paper prints no other parameter set for its simulations, and the book's maps with it have the shape of Fig. 9"
   - id: S53-bra
     group: arithmetic
     claim: "Section 5.3 example: absorber damping βra"
-    quote: "beta_ra = 0.4e3 N s/m^3 (per absorber: N s/m)"
+    quote: "βra = 0.4·10³ N·s/m³ (per absorber: N·s/m)"
     where: "Section 5.3 example (p. 70)"
     paper: 0.4e3
     unit: N*s/m
     tolerance: {abs: 50}
-    why: "print rule: half a unit of the one printed digit (0.05e3)"
+    why: "print rule: half a unit of the one printed digit (0.05·10³)"
     how: "eq. 18 on Table 1 with the paper's delta (as T1-B1)"
     compute: t1_damping_one
   - id: S53-Cam
     group: arithmetic
     claim: "Section 5.3 example: membrane specific stiffness Cam"
-    quote: "Cam = 1.03e8 N/m^3"
+    quote: "Cam = 1.03·10⁸ N/m³"
     where: "Section 5.3 example (p. 70)"
     paper: 1.03e8
     unit: N/m^3
@@ -388,11 +388,11 @@ claims:
     why: "print rule: printed to three digits, 0.5 %"
     how: "the sample's stiffness (T2-C) divided by its area"
     compute: membrane_specific_stiffness
-    inference: "that the example's value is the sample's N/m value of Table 2 with the unit changed. Evidence: 1.03e8 is Table 2's 102 715 100 N/m rounded to three digits"
+    inference: "that the example's value is the sample's N/m value of Table 2 with the unit changed. Evidence: 1.03·10⁸ is Table 2's 102 715 100 N/m rounded to three digits"
   - id: S53-bam
     group: arithmetic
     claim: "Section 5.3 example: membrane specific damping βam"
-    quote: "beta_am = 1.36e3 N s/m^3"
+    quote: "βam = 1.36·10³ N·s/m³"
     where: "Section 5.3 example (p. 70)"
     paper: 1.36e3
     unit: N*s/m^3
