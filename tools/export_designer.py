@@ -114,7 +114,10 @@ def _paper_recommendation(repo: Path) -> list[float]:
     items = claims.get("claims", claims) if isinstance(claims, dict) else claims
     for c in items:
         if isinstance(c, dict) and c.get("id") == RECOMMENDATION_CLAIM:
-            lo, hi = (float(v) for v in c["paper"])
+            paper = c["paper"]
+            if isinstance(paper, dict) and "number" in paper:  # {number: name}: the numbers section
+                paper = claims["numbers"][paper["number"]]["value"]
+            lo, hi = (float(v) for v in paper)
             return [lo, hi]
     raise ValueError(f"{_claims_file(repo)}: no claim with id {RECOMMENDATION_CLAIM!r}")
 
