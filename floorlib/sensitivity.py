@@ -126,7 +126,7 @@ def normalised_sensitivity(
     Examples
     --------
     One lightly damped mass on one spring: ``fr = sqrt(k/m) / 2 pi``, so ``S_k = 1/2`` and
-    ``S_m = -1/2`` (to ``O(zeta^2)``, here zeta = 8e-4):
+    ``S_m = -1/2`` (to ``O(zeta^2)``, here zeta = 8·10⁻⁴):
 
     >>> import floorlib as fl
     >>> model = lambda m, k: fl.chain([m], [k], [10.0])

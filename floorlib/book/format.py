@@ -6,9 +6,11 @@ text, so the prose shows ``{glue:text}`notebooks/x.ipynb::key:s``` with no numer
 
 from __future__ import annotations
 
-from ..format import format_number, format_unit, formatter
+import re
 
-__all__ = ["format_number", "format_unit", "formatter", "glue_number"]
+from ..format import _SUPERSCRIPT, format_number, format_unit, formatter
+
+__all__ = ["format_number", "format_unit", "formatter", "glue_number", "printed_text"]
 
 
 def glue_number(key: str, value, unit: str = "", sig: int = 3, **options) -> str:
@@ -42,3 +44,25 @@ class _Text(str):
 
     def __repr__(self) -> str:
         return str(self)
+
+
+_E_TEXT = re.compile(r"([-+]?\d+(?:\.\d*)?)[eE]([-+]?\d+)")
+
+
+def printed_text(text: str) -> str:
+    """A number kept as printed in a data file's e-notation (``"4.7e4"``), as the paper writes it.
+
+    The digits stay exactly as printed (``"0.4e3"`` -> ``0.4·10³``, not ``400``): this is for
+    showing a printed value, not for formatting a computed one (that is :func:`format_number`).
+    Text that is not one number in e-notation is returned unchanged.
+
+    Examples
+    --------
+    >>> printed_text("4.7e4"), printed_text("0.4e3"), printed_text("1.5e-3"), printed_text("406")
+    ('4.7·10⁴', '0.4·10³', '1.5·10⁻³', '406')
+    """
+    m = _E_TEXT.fullmatch(str(text).strip())
+    if not m:
+        return text
+    mantissa, exponent = m.groups()
+    return f"{mantissa}·10{str(int(exponent)).translate(_SUPERSCRIPT)}"

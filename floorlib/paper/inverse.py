@@ -81,7 +81,7 @@ BOUNDS = (
         _COLD * _BENCH,
         "N/m",
         True,
-        "one absorber's stiffness: from the paper's printed 47 710 N/m to the 1.91e5 N/m its "
+        "one absorber's stiffness: from the paper's printed 47 710 N/m to the 1.91·10⁵ N/m its "
         "Table 1 gives with eq. 16, widened by the paper's own -20 %/+50 % rubber temperature "
         "range (ref. [3])",
     ),
@@ -101,7 +101,7 @@ BOUNDS = (
         _COLD * _CAM_BENCH,
         "N/m^3",
         True,
-        "the membrane's specific stiffness: from conclusion 2's 2.6e7 N/m^3 to the 3.62e8 "
+        "the membrane's specific stiffness: from conclusion 2's 2.6·10⁷ N/m³ to the 3.62·10⁸ "
         "N/m^3 of Table 2 per sample area, widened by the same temperature range",
     ),
     Bound(
@@ -111,7 +111,7 @@ BOUNDS = (
         "kg/m^2",
         False,
         "beam mass per floor area, eq. 2 gamma_w F / sp: pine 450-550 kg/m^3, section "
-        "4.0-7.5e-3 m^2 (a 50 mm board 80-150 mm deep), spacing 0.4-0.6 m",
+        "(4.0-7.5)·10⁻³ m² (a 50 mm board 80-150 mm deep), spacing 0.4-0.6 m",
     ),
     Bound(
         "m_plywood",

@@ -41,6 +41,7 @@ import yaml
 
 from .. import bench, design, metrics
 from ..floor import Floor, chain
+from ..format import format_number
 from ..model import chain_matrices
 from ..response import resonance, transmissibility
 from . import claims as paper_claims
@@ -1221,7 +1222,8 @@ def reductions_steady(preset):
         100 * float(miss[k]),
         text=f"both nowhere; nearest {100 * miss[k]:.0f} % outside",
         detail=f"the steady reductions of displacement and acceleration are one number (they "
-        f"differ by at most {np.max(np.abs(a / d - 1)):.0e}); it is in {rd[0]:g}-{rd[1]:g} at "
+        f"differ by at most {format_number(np.max(np.abs(a / d - 1)), sig=1)}); it is in "
+        f"{rd[0]:g}-{rd[1]:g} at "
         f"{_bands_text(metrics.bands(f, _inside(d, rd)))}, in {ra[0]:g}-{ra[1]:g} at "
         f"{_bands_text(metrics.bands(f, _inside(a, ra)))}, in both at once: {_bands_text(both)}; "
         f"the nearest, {d[k]:.3g} at {f[k]:.1f} Hz, is {100 * miss[k]:.0f} % outside both",
