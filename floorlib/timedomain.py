@@ -205,13 +205,13 @@ def simulate(
     t_end : float, optional
         Duration [s]; default 2 s or 20 periods, whichever is longer.
     points_per_period : int
-        Output samples per period of the highest frequency present (see :func:`output_times`).
+        Output samples per period of the highest frequency present (see :func:`~floorlib.timedomain.output_times`).
     rtol : float
         Relative tolerance [-] of ``solve_ivp``.
     method : str
-        A :func:`scipy.integrate.solve_ivp` method (default ``"DOP853"``).
+        A ``scipy.integrate.solve_ivp`` method (default ``"DOP853"``).
     ramp_periods : float
-        Smooth start over this many excitation periods [-] (see :func:`base_motion`); 0: the
+        Smooth start over this many excitation periods [-] (see :func:`~floorlib.timedomain.base_motion`); 0: the
         paper's sine from rest.
     resolve_modes : bool
         Sample the upper modes while they live (default); False: the excitation's rate only.

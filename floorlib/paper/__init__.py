@@ -1,7 +1,7 @@
 """floorlib.paper: what belongs to Holovashchenko, Shostak and Tkachenko (2025).
 
 Its parameter file and presets (package data), eq. 1-7 and 19-20 (:mod:`.floor`),
-:func:`paper_floor`, the design search and sensitivities bound to its floor, the printed
+:func:`~floorlib.paper_floor`, the design search and sensitivities bound to its floor, the printed
 tables, its claims and the scorecard that checks them. The core (``floorlib``) never
 imports this package; this package never imports :mod:`floorlib.book`.
 
