@@ -14,7 +14,7 @@ __all__ = ["format_number", "format_unit", "formatter", "glue_number", "printed_
 
 
 def glue_number(key: str, value, unit: str = "", sig: int = 3, **options) -> str:
-    """Glue ``value`` formatted by :func:`format_number` as text under ``key`` (myst-nb).
+    """Glue ``value`` formatted by :func:`~floorlib.format.format_number` as text under ``key`` (myst-nb).
 
     The prose shows it with ``{glue:text}`notebooks/x.ipynb::key``` (no format spec: the text
     is already formatted). Refuses NaN and infinity with an error naming ``key``.
@@ -25,7 +25,7 @@ def glue_number(key: str, value, unit: str = "", sig: int = 3, **options) -> str
         The glue key.
     value : float
     unit, sig, **options
-        As for :func:`format_number`.
+        As for :func:`~floorlib.format.format_number`.
 
     Returns
     -------
@@ -53,7 +53,7 @@ def printed_text(text: str) -> str:
     """A number kept as printed in a data file's e-notation (``"4.7e4"``), as the paper writes it.
 
     The digits stay exactly as printed (``"0.4e3"`` -> ``0.4·10³``, not ``400``): this is for
-    showing a printed value, not for formatting a computed one (that is :func:`format_number`).
+    showing a printed value, not for formatting a computed one (that is :func:`~floorlib.format.format_number`).
     Text that is not one number in e-notation is returned unchanged.
 
     Examples

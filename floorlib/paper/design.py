@@ -37,9 +37,9 @@ def floor_resonance_fn(
         Factors on the absorber stiffness ``Cra`` (rubber over temperature: 0.8-1.5
         for -20 % to +50 %, the paper's ref. [3]).
     preset : str
-        ``"as_printed"`` or ``"bench_corrected"`` (see :func:`paper_floor`).
+        ``"as_printed"`` or ``"bench_corrected"`` (see :func:`~floorlib.paper_floor`).
     **overrides
-        Further parameters of :func:`paper_floor`.
+        Further parameters of :func:`~floorlib.paper_floor`.
 
     Returns
     -------
@@ -130,7 +130,7 @@ def floor_gain_fn(
     -------
     callable
         ``f(Era)``, ``Era`` [1/m^2] of shape ``(k,)`` -> ``|Y_p/Y_0|`` [-] of shape
-        ``(k, len(mp), len(cra_scale), len(tones))``; use with :func:`limit_range`, limit 1.
+        ``(k, len(mp), len(cra_scale), len(tones))``; use with :func:`~floorlib.design.limit_range`, limit 1.
     """
     from ..response import transmissibility
 

@@ -26,7 +26,7 @@ from .datafiles import data_path
 #: the parameter file shipped with floorlib.paper (``data/floor_parameters.yml``)
 DEFAULT_PATH = data_path("floor_parameters.yml")
 
-#: the elements :func:`floorlib.paper.floor.lumped_mass` and ``lumped_link`` know
+#: the elements ``floorlib.paper.floor.lumped_mass`` and ``lumped_link`` know
 MASS_ELEMENTS = ("beams", "plywood", "load")
 LINK_ELEMENTS = ("absorbers", "membrane_strips", "membrane_layer", "covering")
 #: fields of a parameter entry (``plausible`` is required in ``parameters``, not in presets)

@@ -1,6 +1,6 @@
-"""Sensitivities of the paper's floor: :mod:`floorlib.sensitivity` bound to :func:`paper_floor`.
+"""Sensitivities of the paper's floor: :mod:`floorlib.sensitivity` bound to :func:`~floorlib.paper_floor`.
 
-The design point is a variant, a preset and overrides, as for :func:`paper_floor`; every
+The design point is a variant, a preset and overrides, as for :func:`~floorlib.paper_floor`; every
 parameter of the parameter file (the assumed ones included) can be differentiated by.
 The generic tools (:func:`energy_shares`, :func:`sdof_frequency`, :class:`Sensitivity`) are
 re-exported so a notebook needs one import.
@@ -62,7 +62,7 @@ def normalised_sensitivity(
     variant : {1, 2}
         The paper's floor variant.
     preset : str
-        ``"as_printed"`` or ``"bench_corrected"`` (see :func:`paper_floor`).
+        ``"as_printed"`` or ``"bench_corrected"`` (see :func:`~floorlib.paper_floor`).
     parameters : sequence of str, optional
         Names to differentiate by (default: every parameter of the parameter file).
     step : float
@@ -70,7 +70,7 @@ def normalised_sensitivity(
     tol : float
         Resonance search tolerance [Hz].
     **overrides
-        The design point, as for :func:`paper_floor`; arrays give a grid
+        The design point, as for :func:`~floorlib.paper_floor`; arrays give a grid
         (e.g. ``mp=np.linspace(100, 450, 36)``).
 
     Returns
@@ -102,9 +102,9 @@ def assumption_swings(
     Parameters
     ----------
     ranges : dict
-        ``{name: (low, high)}`` in SI units (see :data:`floorlib.paper.EXPECTED_UNITS`).
+        ``{name: (low, high)}`` in SI units (see :data:`floorlib.paper.parameters.EXPECTED_UNITS`).
     variant, preset, **overrides
-        The design point, as for :func:`paper_floor` (arrays give a grid).
+        The design point, as for :func:`~floorlib.paper_floor` (arrays give a grid).
 
     Returns
     -------
@@ -133,7 +133,7 @@ def solve_parameter(
     target : float
         Wanted first resonance [Hz], > 0.
     variant, preset, **overrides
-        The design point (scalars), as for :func:`paper_floor`.
+        The design point (scalars), as for :func:`~floorlib.paper_floor`.
     bracket : (float, float)
         Search range as factors of the nominal value of ``name``.
 
