@@ -47,38 +47,26 @@ def floor_resonance_fn(
         ``f(Era)`` with ``Era`` [1/m^2] of shape ``(k,)`` -> first resonance [Hz] of the
         floor surface, shape ``(k, len(mp), len(cra_scale))``.
     """
-    loads = np.atleast_1d(np.asarray(mp, dtype=float))
-    scale = np.atleast_1d(np.asarray(cra_scale, dtype=float))
-    for name, arr in (("mp", loads), ("cra_scale", scale)):
-        if arr.ndim != 1 or not np.all(np.isfinite(arr)) or np.any(arr <= 0):
-            raise ValueError(f"{name}: got {arr!r}, expected a 1-D array of positive values")
-    base = paper_floor(variant=variant, preset=preset, **overrides)
-    cra = np.asarray(base.params["Cra"], dtype=float)
-    if cra.ndim:
-        raise ValueError("Cra: expected one absorber stiffness (a scalar), not an array")
+    loads, scale = _conditions(mp, cra_scale)
+    _absorber_stiffness(variant, preset, overrides)  # one scalar Cra: checked now, not at the call
 
     def fn(era):
-        era = np.asarray(era, dtype=float)
-        floor = paper_floor(
-            variant=variant,
-            preset=preset,
-            **{
-                **overrides,
-                "Era": era[:, None, None],
-                "mp": loads[None, :, None],
-                "Cra": float(cra) * scale[None, None, :],
-            },
-        )
-        return resonance(floor)[0]
+        return resonance(_grid_floor(variant, preset, loads, scale, overrides, era))[0]
 
     return fn
 
 
-def _grid_floor(variant, preset, loads, scale, overrides, era):
+def _absorber_stiffness(variant, preset, overrides) -> float:
+    """The design's one absorber stiffness ``Cra`` [N/m] (the rubber factors scale it)."""
     base = paper_floor(variant=variant, preset=preset, **overrides)
     cra = np.asarray(base.params["Cra"], dtype=float)
     if cra.ndim:
         raise ValueError("Cra: expected one absorber stiffness (a scalar), not an array")
+    return float(cra)
+
+
+def _grid_floor(variant, preset, loads, scale, overrides, era):
+    cra = _absorber_stiffness(variant, preset, overrides)
     era = np.asarray(era, dtype=float)
     return paper_floor(
         variant=variant,
@@ -87,7 +75,7 @@ def _grid_floor(variant, preset, loads, scale, overrides, era):
             **overrides,
             "Era": era[:, None, None],
             "mp": loads[None, :, None],
-            "Cra": float(cra) * scale[None, None, :],
+            "Cra": cra * scale[None, None, :],
         },
     )
 
