@@ -5,6 +5,7 @@ them in their first cells."""
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import papermill as pm
@@ -18,6 +19,13 @@ def run(tmp_path, template, **parameters):
     if template.startswith("notebooks/"):
         parameters.setdefault("tables_dir", str(tmp_path / "tables"))
     return execute(ROOT / template, tmp_path / "out.ipynb", **parameters)
+
+
+def reads_as_written(g, *keys):
+    """The prose's text keys: formatted numbers, never Python's e-notation (2.5e-07).
+    (A text that is a plain number, "0", comes back from the runner as that number.)"""
+    for key in keys:
+        assert not re.search(r"\d[eE][-+]?\d", str(g[key])), (key, g[key])
 
 
 def fails_early(tmp_path, template, field, **parameters):
@@ -120,6 +128,16 @@ def test_lagrange_notebook(tmp_path, parameters):
     t = parameters.get("t_printed", 0.01)
     # from rest the runaway grows at least like exp(growth t) times the forced start (~1 um)
     assert g["printed_yp_end"] > 1e-6 * math.exp(0.5 * printed_growth(2) * t)
+    reads_as_written(
+        g,
+        "printed_yp_end_text",
+        "printed_fit_rel_err_text",
+        "matrices_max_rel_diff_text",
+        "ex_mirror_max_diff_text",
+    )
+    assert g["printed_yp_end_text"].endswith("\N{NO-BREAK SPACE}m")
+    if g["matrices_max_rel_diff"] == 0:
+        assert str(g["matrices_max_rel_diff_text"]) == "0"
 
 
 def test_lagrange_bad_parameters(tmp_path):
@@ -139,6 +157,7 @@ def test_transfer_functions_notebook(tmp_path):
     above = fl.chain(floor.masses[1:], floor.stiffness[1:], floor.damping[1:] * 0)
     assert g["upper_chain_fn_v2"] == pytest.approx(fl.modes(above).natural_frequencies[0], rel=1e-6)
     assert g["rolloff_per_mass_db"] == -20.0
+    reads_as_written(g, "afr_max_rel_diff_text", "pole_max_rel_diff_text")
 
 
 def test_performance_notebook_small(tmp_path):
@@ -155,6 +174,9 @@ def test_performance_notebook_small(tmp_path):
     assert g["small_designs"] == 12 and g["small_nf"] == 40
     assert g["small_same"] < 1e-10  # floorlib, python-control and the dense solve agree
     assert g["full_designs"] == 10_000 and g["full_nf"] == 2000
+    reads_as_written(
+        g, "small_same_text", "full_a_rate_text", "small_b_s_text", "t14_long_err_text"
+    )
 
 
 def test_performance_bad_parameters(tmp_path):
