@@ -2,7 +2,7 @@
 
 Mass ``i`` sits on link ``i``; link 0 joins the first mass to the car base, whose motion
 y0(t) is prescribed. A chain of any length is one :class:`Floor` (build it with
-:func:`~floorlib.chain`); the paper's two variants are one use of it (:mod:`floorlib.paper`).
+:func:`~floorlib.floor.chain`); the paper's two variants are one use of it (:mod:`floorlib.paper`).
 All arrays broadcast like numpy: the last axis is the chain, the leading axes are designs.
 """
 
