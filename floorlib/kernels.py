@@ -16,8 +16,8 @@ The scaled amplitude of mass i carries the factors of the links above it, so
 rest multiply-adds that the compiler vectorises over a block of frequencies.
 
 **Any chain length.** For long chains or high frequencies ``Yt`` grows like the product of the
-links' ``w^2 m / k`` and overflows double precision (n = 100 at 1 kHz: 1e300), although the answer
-``|H|`` (down to 1e-300) is representable. Every block checks the pair at the base and the
+links' ``w^2 m / k`` and overflows double precision (n = 100 at 1 kHz: 10³⁰⁰), although the answer
+``|H|`` (down to 10⁻³⁰⁰) is representable. Every block checks the pair at the base and the
 product at the top (an overflow anywhere shows there as inf or NaN); a design with a frequency
 that leaves ``[2^-SHIFT, 2^SHIFT]`` is flagged and recomputed by :func:`response_scaled`
 (``_point_scaled``), which carries the pair as mantissa times ``2^e``, rescaling by exact

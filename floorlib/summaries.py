@@ -4,7 +4,7 @@ A sweep over many designs rarely needs every design's gain at every frequency: i
 peak, the largest gain in a band, and the ISO 2631-1 weighted r.m.s. acceleration.
 :func:`surface_summaries` computes them per design inside the compiled kernel (numba engine;
 one design's gains at a time per thread) or over chunks of designs (numpy engine), so the
-memory is proportional to the designs, not to designs x frequencies (1e6 designs x 2000
+memory is proportional to the designs, not to designs x frequencies (10⁶ designs x 2000
 frequencies would be 119 GiB of complex output).
 """
 

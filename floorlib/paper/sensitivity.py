@@ -82,7 +82,7 @@ def normalised_sensitivity(
     The density ``Era`` scales both the absorbers' stiffness ``Cra Era`` (eq. 19) and their
     damping ``bra Era`` (eq. 20), so ``S_Era = S_Cra + S_bra`` (not ``S_Cra`` alone: the
     damping moves the peak a little). The residual is the resonance search's, about
-    ``tol / (fr h)`` = 2e-6:
+    ``tol / (fr h)`` = 2·10⁻⁶:
 
     >>> s = normalised_sensitivity(variant=1, parameters=["Cra", "Era", "bra"]).as_dict()
     >>> bool(abs(s["Era"] - (s["Cra"] + s["bra"])) < 1e-5), bool(abs(s["Cra"] - s["Era"]) > 0.01)
