@@ -221,8 +221,10 @@ def draw_chain(
     return ax
 
 
-def draw_map(ax, x, y, z, levels, cmap, logy: bool = False, label_every: int = 2):
-    """A filled contour map of ``z[i, j]`` over ``x[i]``, ``y[j]`` with labelled contour lines.
+def draw_map(
+    ax, x, y, z, levels, cmap, logy: bool = False, label_every: int = 2, labelled: bool = True
+):
+    """A filled contour map of ``z[i, j]`` over ``x[i]``, ``y[j]`` with (labelled) contour lines.
 
     Parameters
     ----------
@@ -239,7 +241,10 @@ def draw_map(ax, x, y, z, levels, cmap, logy: bool = False, label_every: int = 2
     logy : bool
         Logarithmic y axis.
     label_every : int
-        Label every ``label_every``-th level with a contour line.
+        Draw every ``label_every``-th level as a contour line.
+    labelled : bool
+        Label the contour lines; False: thin unlabelled lines, the values read off a colour bar
+        whose ticks are these levels (no labels to collide in a grid of small maps).
 
     Returns
     -------
@@ -248,8 +253,11 @@ def draw_map(ax, x, y, z, levels, cmap, logy: bool = False, label_every: int = 2
     """
     z = np.asarray(z)
     cs = ax.contourf(x, y, z.T, levels=levels, cmap=light_colormap(cmap))
-    lines = ax.contour(x, y, z.T, levels=levels[::label_every], colors="k", linewidths=0.6)
-    ax.clabel(lines, fmt="%.3g", fontsize=9.5, inline_spacing=2)
+    if labelled:
+        lines = ax.contour(x, y, z.T, levels=levels[::label_every], colors="k", linewidths=0.6)
+        ax.clabel(lines, fmt="%.3g", fontsize=9.5, inline_spacing=2)
+    else:
+        ax.contour(x, y, z.T, levels=levels[::label_every], colors="k", linewidths=0.5, alpha=0.6)
     if logy:
         ax.set_yscale("log")
         sci_log_axis(ax.yaxis)

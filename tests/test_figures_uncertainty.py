@@ -49,11 +49,11 @@ def test_bands_enclose_their_curves(afr):
         fp.afr_bands(f, H, H, H, floor.mass_names, scale="polar")
 
 
-def test_map_grid_clear_and_fig9_read_at_display_size():
+def test_map_grid_and_fig9_read_at_display_size():
     x = np.linspace(4, 20, 15)
     y1, y2 = np.linspace(100, 450, 15), np.geomspace(2.5e7, 4.5e8, 15)
     z = np.sqrt(x[:, None] / (100 + y1[None, :])) * 60
-    fig = fp.map_grid_clear(
+    fig = fp.map_grid(
         x,
         [y1, y2],
         [[z, z], [2 * z, 2 * z]],

@@ -34,9 +34,7 @@ from ..plotting import (  # generic drawings, moved to the core's plotting modul
     _single,
     draw_map,
     format_value,
-    light_colormap,
     plain_log_axis,
-    sci_log_axis,
 )
 
 # --- the style ---------------------------------------------------------------------------------
@@ -888,8 +886,10 @@ def map_grid(
     """A grid of contour maps: one row per case (a preset), one column per pair of axes.
 
     Every row shares one colour scale and one colour bar (on its right); the bottom row carries
-    the x label. Optional reference ``lines`` (the paper's band edges) are drawn dashed red and
-    labelled where they cross a map.
+    the x label. The filled levels are read off the colour bar (its ticks are the black contour
+    lines, unlabelled, so no labels collide); only the reference ``lines`` (the paper's band
+    edges, dashed red) carry a label, one per line, placed by matplotlib away from the others.
+    Titles are drawn in the panel's width (long ones wrap, unless they hold their own breaks).
 
     Parameters
     ----------
@@ -920,13 +920,15 @@ def map_grid(
     -------
     matplotlib Figure
     """
+    import textwrap
+
     from matplotlib.ticker import MaxNLocator
 
     nrows, ncols = len(zs), len(ys)
     fig, axes = figure(
         nrows,
         ncols,
-        figsize=(FIG_WIDTH, 0.5 + 3.0 * nrows + (0.35 if lines else 0.0)),
+        figsize=(FIG_WIDTH, 0.6 + 3.2 * nrows + (0.35 if lines else 0.0)),
         sharex=True,
         squeeze=False,
     )
@@ -937,18 +939,28 @@ def map_grid(
         for c in range(ncols):
             ax = axes[r, c]
             z = np.asarray(zs[r][c])
-            cs = draw_map(ax, x, ys[c], z, levels, cmap, logy=logy[c])
+            cs = draw_map(ax, x, ys[c], z, levels, cmap, logy=logy[c], labelled=False)
             for level in lines:
                 if np.nanmin(z) < level < np.nanmax(z):
                     edge = ax.contour(
                         x, ys[c], z.T, levels=[level], colors="red", linestyles="--", linewidths=1.5
                     )
-                    ax.clabel(edge, fmt=f"%g {line_unit}".strip(), fontsize=9.5, colors="red")
+                    ax.clabel(
+                        edge,
+                        fmt=f"%g {line_unit}".strip(),
+                        fontsize=9.5,
+                        colors="red",
+                        inline_spacing=4,
+                        use_clabeltext=True,
+                    )
             ax.set_ylabel(ylabels[c])
-            ax.set_title(titles[r][c], fontsize=10, loc="left")
+            title = titles[r][c]
+            ax.set_title(
+                title if "\n" in title else textwrap.fill(title, 30), fontsize=10, loc="left"
+            )
             if r == nrows - 1:
                 ax.set_xlabel(xlabel)
-        fig.colorbar(cs, ax=axes[r, :], label=zlabel, shrink=0.95, pad=0.02)
+        fig.colorbar(cs, ax=axes[r, :], label=zlabel, shrink=0.95, pad=0.02, ticks=levels[::2])
     if lines:
         edges = ", ".join(f"{v:g}" for v in lines)
         handle = mpl.lines.Line2D([], [], color="red", ls="--", lw=1.5)
@@ -1565,85 +1577,6 @@ def afr_bands(
     )
     if title:
         ax.set_title(title, fontsize=10.5)
-    return fig
-
-
-def map_grid_clear(
-    x,
-    ys: Sequence,
-    zs: Sequence,
-    *,
-    xlabel: str,
-    ylabels: Sequence[str],
-    logy: Sequence[bool],
-    titles: Sequence[Sequence[str]],
-    zlabel: str,
-    cmap: str = "viridis",
-    lines: Sequence[float] = (),
-    line_unit: str = "",
-    n_levels: int = 12,
-):
-    """:func:`map_grid` without colliding labels: one label per line, titles that fit.
-
-    The filled levels are read off the colour bar (its ticks are the black contour lines,
-    unlabelled); only the reference ``lines`` (dashed red) carry a label, one per line, placed
-    by matplotlib away from the other labels. Titles are drawn in the panel's width (long
-    ones wrap, unless they hold their own line breaks). Arguments as for :func:`map_grid`.
-
-    Returns
-    -------
-    matplotlib Figure
-    """
-    import textwrap
-
-    from matplotlib.ticker import MaxNLocator
-
-    nrows, ncols = len(zs), len(ys)
-    fig, axes = figure(
-        nrows,
-        ncols,
-        figsize=(FIG_WIDTH, 0.6 + 3.2 * nrows + (0.35 if lines else 0.0)),
-        sharex=True,
-        squeeze=False,
-    )
-    for r in range(nrows):
-        zmin = min(float(np.nanmin(z)) for z in zs[r])
-        zmax = max(float(np.nanmax(z)) for z in zs[r])
-        levels = MaxNLocator(n_levels).tick_values(zmin, zmax)
-        for c in range(ncols):
-            ax = axes[r, c]
-            z = np.asarray(zs[r][c])
-            cs = ax.contourf(x, ys[c], z.T, levels=levels, cmap=light_colormap(cmap))
-            ax.contour(x, ys[c], z.T, levels=levels[::2], colors="k", linewidths=0.5, alpha=0.6)
-            if logy[c]:
-                ax.set_yscale("log")
-                sci_log_axis(ax.yaxis)
-            ax.grid(False)
-            for level in lines:
-                if np.nanmin(z) < level < np.nanmax(z):
-                    edge = ax.contour(
-                        x, ys[c], z.T, levels=[level], colors="red", linestyles="--", linewidths=1.5
-                    )
-                    ax.clabel(
-                        edge,
-                        fmt=f"%g {line_unit}".strip(),
-                        fontsize=9.5,
-                        colors="red",
-                        inline_spacing=4,
-                        use_clabeltext=True,
-                    )
-            ax.set_ylabel(ylabels[c])
-            title = titles[r][c]
-            ax.set_title(
-                title if "\n" in title else textwrap.fill(title, 30), fontsize=10, loc="left"
-            )
-            if r == nrows - 1:
-                ax.set_xlabel(xlabel)
-        fig.colorbar(cs, ax=axes[r, :], label=zlabel, shrink=0.95, pad=0.02, ticks=levels[::2])
-    if lines:
-        edges = ", ".join(f"{v:g}" for v in lines)
-        handle = mpl.lines.Line2D([], [], color="red", ls="--", lw=1.5)
-        legend_below(fig, handles=[handle], labels=[f"the paper's band edges {edges} {line_unit}"])
     return fig
 
 
