@@ -21,7 +21,7 @@ import numpy as np
 
 from .floor import chain
 from .summaries import Summaries, surface_summaries
-from .validation import fail
+from .validation import fail, real_array
 
 __all__ = ["SweepSummaries", "sweep_summaries"]
 
@@ -80,7 +80,7 @@ def _as_dask(da, name, value, unit):
     if isinstance(value, da.Array):
         if value.ndim == 0:
             fail(name, value, f"an array [{unit}] of shape (..., n): designs, then the chain")
-        if value.dtype.kind not in "biuf":
+        if value.dtype.kind not in "iuf":  # as real_array: no bool, complex or objects
             fail(name, value, f"real values [{unit}], not dtype {value.dtype}")
         if len(value.chunks[-1]) > 1:
             fail(
@@ -91,10 +91,7 @@ def _as_dask(da, name, value, unit):
                 f"use {name}.rechunk({{-1: -1}})",
             )
         return value.astype(float), True
-    a = np.asarray(value)
-    if a.dtype.kind not in "biuf":
-        fail(name, value, f"real values [{unit}]")
-    a = np.atleast_1d(a.astype(float))
+    a = np.atleast_1d(real_array(name, value, unit))  # refuses what fl.chain refuses
     return da.from_array(a, chunks=-1), False
 
 
@@ -143,8 +140,8 @@ def sweep_summaries(
     Returns
     -------
     SweepSummaries
-        Lazy Dask arrays of the broadcast design shape, chunked like the inputs' leading axes;
-        they compute to exactly (bitwise) what
+        Lazy Dask arrays of the broadcast design shape, chunked like the inputs' leading axes
+        (where the inputs' chunks differ, in the chunks both divide into); they compute to exactly (bitwise) what
         :func:`~floorlib.summaries.surface_summaries` gives on the same designs in memory.
 
     Raises

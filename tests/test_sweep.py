@@ -132,6 +132,10 @@ def test_bad_input_is_a_clear_error():
         sweep_summaries(lazy, k[:4], b, F)
     with pytest.raises(ValueError, match="(?s)damping = .*real values"):
         sweep_summaries(lazy, k, da.from_array(b + 1j), F)
+    with pytest.raises(ValueError, match="(?s)stiffness = .*real values .*not dtype bool"):
+        sweep_summaries(lazy, da.from_array(k > 0), b, F)
+    with pytest.raises(ValueError, match="damping = 'x': expected a number"):
+        sweep_summaries(lazy, k, "x", F)
     with pytest.raises(ValueError, match="(?s)masses = .*shape \\(\\.\\.\\., n\\)"):
         sweep_summaries(da.from_array(np.float64(1.0)), k, b, F)
     # the other arguments are checked when the sweep is described, not when it runs
