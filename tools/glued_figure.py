@@ -13,7 +13,9 @@ to it as a file and makes an ordinary Sphinx figure of it::
     The caption.
     ```
 
-Every option of the ``figure`` directive works (``:alt:``, ``:name:``, ``:width:``, ...). The
+The image is written as ``_glued/<SHA-256 of its bytes>.<suffix>`` beside the notebook, the
+name myst-nb gives the figures it writes, so a figure shown only on a chapter page counts as
+published for the builder's figure check. Every option of the ``figure`` directive works (``:alt:``, ``:name:``, ``:width:``, ...). The
 page depends on the notebook, so a re-executed notebook re-renders the page. A missing
 notebook or key is a build error naming both.
 
@@ -23,9 +25,9 @@ Loaded through ``sphinx: local_extensions`` in ``_config.yml``.
 from __future__ import annotations
 
 import base64
+import hashlib
 import json
 import os
-import re
 from pathlib import Path
 
 from docutils.parsers.rst import directives
@@ -51,8 +53,8 @@ def glued_image(notebook: Path, key: str) -> tuple[bytes, str]:
                 if mime in data:
                     raw = data[mime]
                     raw = "".join(raw) if isinstance(raw, list) else raw
-                    if mime == "image/svg+xml":
-                        return raw.encode(), suffix
+                    if mime == "image/svg+xml":  # as myst-nb writes an SVG (platform newlines)
+                        return os.linesep.join(raw.splitlines()).encode(), suffix
                     return base64.b64decode(raw), suffix
             raise ValueError(f"{notebook}: glue key {key!r} holds no image ({sorted(data)})")
     raise KeyError(f"{notebook}: no glue key {key!r}")
@@ -75,8 +77,10 @@ class GluedFigure(Figure, SphinxDirective):
         except (KeyError, ValueError) as exc:
             raise self.error(f"glued-figure: {exc}") from None
         self.env.note_dependency(str(notebook))
-        safe = re.sub(r"[^A-Za-z0-9_.-]", "_", f"{notebook.stem}__{key}")
-        out = notebook.parent / "_glued" / f"{safe}{suffix}"
+        # named like myst-nb names a figure it writes (the SHA-256 of its bytes), so that the
+        # builder's check that every glued figure is shown somewhere (tools/build_book.py,
+        # check_figures) finds a figure shown only on a chapter page
+        out = notebook.parent / "_glued" / f"{hashlib.sha256(image).hexdigest()}{suffix}"
         out.parent.mkdir(parents=True, exist_ok=True)
         if not out.is_file() or out.read_bytes() != image:
             out.write_bytes(image)

@@ -1,0 +1,101 @@
+"""Tables as the book's pages show them: no index column, numbers through the one formatter.
+
+A notebook page ends a cell with ``shown_table(df)`` instead of ``df``: pandas would print its
+row index as a first column, NaN as ``NaN`` and floats as ``2.5679e+07``. The CSVs written for
+download stay numeric; only what the page shows is formatted.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+
+from ..format import format_number
+
+__all__ = ["MISSING", "shown_table", "table_text"]
+
+#: what a table shows where it has no value (never "NaN")
+MISSING = "–"
+
+
+def table_text(value, unit: str = "", sig: int = 4, *, trim: bool = True) -> str:
+    """One cell of a shown table: a number through :func:`~floorlib.format.format_number`.
+
+    Parameters
+    ----------
+    value : float or int or str or None
+        The cell [in ``unit``]. A string is returned unchanged; ``None``, NaN and pandas' missing
+        values become :data:`MISSING`; an integer is written exactly (a count).
+    unit : str
+        Unit written after the number; ``""`` when the column header carries it.
+    sig : int
+        Significant figures of a float.
+    trim : bool
+        Drop trailing zeros of the mantissa (``1.50`` -> ``1.5``).
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> table_text(25679000.0).replace("\\xa0", " "), table_text(float("nan")), table_text("ok")
+    ('2.568 × 10⁷', '–', 'ok')
+    >>> table_text(12), table_text(0.0), table_text(-0.5, sig=2)
+    ('12', '0', '−0.5')
+    """
+    if value is None or isinstance(value, str):
+        return MISSING if value is None else value
+    if isinstance(value, bool):
+        return str(value)
+    if isinstance(value, numbers.Real) and not math.isfinite(float(value)):
+        return MISSING
+    try:
+        import pandas as pd  # the book's dependency; pd.NA and NaT are missing values too
+
+        if pd.isna(value):
+            return MISSING
+    except (ImportError, TypeError, ValueError):
+        pass
+    if isinstance(value, numbers.Integral):
+        return format_number(int(value), unit)
+    return format_number(float(value), unit, sig, trim=trim)
+
+
+def shown_table(df, sig: int | dict = 4, *, trim: bool = True, caption: str = ""):
+    """``df`` as a page shows it: no index column, every number formatted, no NaN.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        The table; its column headers should carry the units (``"f [Hz]"``).
+    sig : int or dict
+        Significant figures of every float column, or ``{column: sig}`` (others: 4).
+    trim : bool
+        Drop trailing zeros of the mantissas.
+    caption : str
+        A caption shown above the table (``""``: none).
+
+    Returns
+    -------
+    pandas.io.formats.style.Styler
+        Displays as an HTML table without the index; ``.to_html()`` gives the HTML.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> html = shown_table(pd.DataFrame({"k [N/m]": [2.5679e7, float("nan")]})).to_html()
+    >>> "2.568" in html and "e+07" not in html and "nan" not in html.lower()
+    True
+    """
+    per_column = sig if isinstance(sig, dict) else {}
+    default = 4 if isinstance(sig, dict) else sig
+
+    def cell(column):
+        digits = per_column.get(column, default)
+        return lambda value: table_text(value, sig=digits, trim=trim)
+
+    styler = df.style.hide(axis="index").format({c: cell(c) for c in df.columns})
+    if caption:
+        styler = styler.set_caption(caption)
+    return styler
