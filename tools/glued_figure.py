@@ -15,7 +15,9 @@ to it as a file and makes an ordinary Sphinx figure of it::
 
 The image is written as ``_glued/<SHA-256 of its bytes>.<suffix>`` beside the notebook, the
 name myst-nb gives the figures it writes, so a figure shown only on a chapter page counts as
-published for the builder's figure check. Every option of the ``figure`` directive works (``:alt:``, ``:name:``, ``:width:``, ...). The
+published for the builder's figure check. The figure gets the class ``glued-figure`` (on a
+phone ``_static/book.css`` draws it at a readable width in a sideways-scrolling box) and, unless
+``:target:`` says otherwise, a link to the full image. Every option of the ``figure`` directive works (``:alt:``, ``:name:``, ``:width:``, ...). The
 page depends on the notebook, so a re-executed notebook re-renders the page. A missing
 notebook or key is a build error naming both.
 
@@ -28,6 +30,7 @@ import base64
 import hashlib
 import json
 import os
+import posixpath
 from pathlib import Path
 
 from docutils.parsers.rst import directives
@@ -87,6 +90,12 @@ class GluedFigure(Figure, SphinxDirective):
         # the figure directive takes a path relative to this page's source file
         here = Path(self.env.doc2path(self.env.docname)).parent
         self.arguments = [Path(os.path.relpath(out, here)).as_posix()]
+        # on a phone the figure is drawn wider than the screen and scrolls (_static/book.css,
+        # figure.glued-figure), and a tap opens the full image: Sphinx copies it to _images/
+        self.options["figclass"] = [*self.options.get("figclass", []), "glued-figure"]
+        if "target" not in self.options:
+            page_dir = posixpath.dirname(self.env.docname) or "."
+            self.options["target"] = posixpath.relpath(f"_images/{out.name}", page_dir)
         return super().run()
 
 

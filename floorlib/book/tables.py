@@ -96,6 +96,7 @@ def shown_table(df, sig: int | dict = 4, *, trim: bool = True, caption: str = ""
         return lambda value: table_text(value, sig=digits, trim=trim)
 
     styler = df.style.hide(axis="index").format({c: cell(c) for c in df.columns})
+    styler = styler.set_table_attributes('class="dataframe"')  # the theme's table style
     if caption:
         styler = styler.set_caption(caption)
     return styler
