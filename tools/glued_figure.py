@@ -13,7 +13,11 @@ to it as a file and makes an ordinary Sphinx figure of it::
     The caption.
     ```
 
-Every option of the ``figure`` directive works (``:alt:``, ``:name:``, ``:width:``, ...). The
+The image is written as ``_glued/<SHA-256 of its bytes>.<suffix>`` beside the notebook, the
+name myst-nb gives the figures it writes, so a figure shown only on a chapter page counts as
+published for the builder's figure check. The figure gets the class ``glued-figure`` (on a
+phone ``_static/book.css`` draws it at a readable width in a sideways-scrolling box) and, unless
+``:target:`` says otherwise, a link to the full image. Every option of the ``figure`` directive works (``:alt:``, ``:name:``, ``:width:``, ...). The
 page depends on the notebook, so a re-executed notebook re-renders the page. A missing
 notebook or key is a build error naming both.
 
@@ -23,9 +27,10 @@ Loaded through ``sphinx: local_extensions`` in ``_config.yml``.
 from __future__ import annotations
 
 import base64
+import hashlib
 import json
 import os
-import re
+import posixpath
 from pathlib import Path
 
 from docutils.parsers.rst import directives
@@ -51,8 +56,8 @@ def glued_image(notebook: Path, key: str) -> tuple[bytes, str]:
                 if mime in data:
                     raw = data[mime]
                     raw = "".join(raw) if isinstance(raw, list) else raw
-                    if mime == "image/svg+xml":
-                        return raw.encode(), suffix
+                    if mime == "image/svg+xml":  # as myst-nb writes an SVG (platform newlines)
+                        return os.linesep.join(raw.splitlines()).encode(), suffix
                     return base64.b64decode(raw), suffix
             raise ValueError(f"{notebook}: glue key {key!r} holds no image ({sorted(data)})")
     raise KeyError(f"{notebook}: no glue key {key!r}")
@@ -75,14 +80,22 @@ class GluedFigure(Figure, SphinxDirective):
         except (KeyError, ValueError) as exc:
             raise self.error(f"glued-figure: {exc}") from None
         self.env.note_dependency(str(notebook))
-        safe = re.sub(r"[^A-Za-z0-9_.-]", "_", f"{notebook.stem}__{key}")
-        out = notebook.parent / "_glued" / f"{safe}{suffix}"
+        # named like myst-nb names a figure it writes (the SHA-256 of its bytes), so that the
+        # builder's check that every glued figure is shown somewhere (tools/build_book.py,
+        # check_figures) finds a figure shown only on a chapter page
+        out = notebook.parent / "_glued" / f"{hashlib.sha256(image).hexdigest()}{suffix}"
         out.parent.mkdir(parents=True, exist_ok=True)
         if not out.is_file() or out.read_bytes() != image:
             out.write_bytes(image)
         # the figure directive takes a path relative to this page's source file
         here = Path(self.env.doc2path(self.env.docname)).parent
         self.arguments = [Path(os.path.relpath(out, here)).as_posix()]
+        # on a phone the figure is drawn wider than the screen and scrolls (_static/book.css,
+        # figure.glued-figure), and a tap opens the full image: Sphinx copies it to _images/
+        self.options["figclass"] = [*self.options.get("figclass", []), "glued-figure"]
+        if "target" not in self.options:
+            page_dir = posixpath.dirname(self.env.docname) or "."
+            self.options["target"] = posixpath.relpath(f"_images/{out.name}", page_dir)
         return super().run()
 
 
