@@ -49,8 +49,10 @@ import fcntl
 import glob
 import hashlib
 import json
+import math
 import os
 import re
+import resource
 import shutil
 import subprocess
 import sys
@@ -460,6 +462,23 @@ def kernel_environment() -> None:
     os.environ["MPLBACKEND"] = INLINE_BACKEND
 
 
+BLAS_THREADS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+def kernel_threads(jobs: int) -> None:
+    """Give each of the ``jobs`` kernels that run at once its share of the CPUs for BLAS.
+
+    OpenBLAS starts one thread per CPU in every kernel and its threads spin while they wait:
+    with two kernels on two cores, the small matrix products of the notebooks (8 x 8 modal
+    sums over thousands of time steps) cost four times the CPU time of one thread, and the
+    spinning takes the other kernel's core. Called in each worker process (its environment
+    is inherited by the kernels it starts; the caller's is left alone). floorlib's own
+    threads (numba, ``NUMBA_NUM_THREADS``) do not spin and are left as they are."""
+    share = str(max(1, (os.cpu_count() or 1) // max(1, jobs)))
+    for name in BLAS_THREADS:
+        os.environ[name] = share
+
+
 def execute(
     root: str, template: str, output: str, parameters: dict, partial: str, title: str | None = None
 ) -> dict:
@@ -469,6 +488,7 @@ def execute(
 
     kernel_environment()
     t0 = time.monotonic()
+    cpu0 = _children_cpu()
     Path(partial).parent.mkdir(parents=True, exist_ok=True)
     try:
         pm.execute_notebook(
@@ -484,6 +504,7 @@ def execute(
         return {
             "ok": False,
             "seconds": time.monotonic() - t0,
+            "cpu": _children_cpu() - cpu0,
             "cell": exc.cell_index,
             "exec_count": exc.exec_count,
             "source": exc.source,
@@ -494,13 +515,22 @@ def execute(
         return {
             "ok": False,
             "seconds": time.monotonic() - t0,
+            "cpu": _children_cpu() - cpu0,
             "cell": None,
             "error": f"{type(exc).__name__}: {exc}",
             "traceback": "",
         }
     if title:
         set_title(partial, title)
-    return {"ok": True, "seconds": time.monotonic() - t0}
+    return {"ok": True, "seconds": time.monotonic() - t0, "cpu": _children_cpu() - cpu0}
+
+
+def _children_cpu() -> float:
+    """CPU seconds (user + system) of this process and of its finished children (the kernels
+    it ran): a run's cost is the difference around it. On a shared machine wall time says how
+    busy the machine was; CPU time what a run costs."""
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return ru.ru_utime + ru.ru_stime + time.process_time()
 
 
 def format_failure(run: Run, res: dict, kept: Path | None) -> str:
@@ -537,7 +567,9 @@ def produced_files(part: Path) -> list[str]:
     return sorted(f.relative_to(part).as_posix() for f in part.rglob("*") if f.is_file())
 
 
-def install(build: Path, run: Run, h: str, seconds: float, state: dict) -> list[str]:
+def install(
+    build: Path, run: Run, h: str, seconds: float, state: dict, cpu: float | None = None
+) -> list[str]:
     """Move every file of the run's partial folder into build/, record them with their hashes.
 
     Files this run produced last time but not now are removed. A file another run already
@@ -570,6 +602,7 @@ def install(build: Path, run: Run, h: str, seconds: float, state: dict) -> list[
         "hash": h,
         "template": run.template,
         "seconds": round(seconds, 2),
+        **({} if cpu is None else {"cpu_seconds": round(cpu, 2)}),
         "files": record,
     }
     save_state(build, state)
@@ -584,6 +617,20 @@ def plan_waves(runs: list[Run], selected: list[Run]) -> list[list[Run]]:
     for r in selected:
         waves.setdefault(level[r.output], []).append(r)
     return [waves[k] for k in sorted(waves)]
+
+
+def longest_first(wave: list[Run], state: dict) -> list[Run]:
+    """The runs of a wave in the order they start: the longest first, so that the last to finish
+    is a short one and no worker idles long at the end of the wave (what a run cost last time,
+    CPU time else wall time, from the build state). Runs with no record (a first build) come
+    first, in manifest order: the manifest lists the long runs first."""
+
+    def cost(r: Run) -> float:
+        rec = state["runs"].get(r.output) or {}
+        value = rec.get("cpu_seconds", rec.get("seconds"))
+        return math.inf if not isinstance(value, int | float) else float(value)
+
+    return sorted(wave, key=lambda r: -cost(r))  # stable: ties keep the manifest order
 
 
 def execute_runs(root: Path, runs: list[Run], *, force: bool, only: list[str], jobs: int) -> int:
@@ -607,12 +654,14 @@ def execute_runs(root: Path, runs: list[Run], *, force: bool, only: list[str], j
     selected = [r for r in runs if r.output in needed]
     waves = plan_waves(runs, selected)
 
-    executed, n, total = 0, 0, len(selected)
+    executed, n, total, cpu_total = 0, 0, len(selected), 0.0
     t_all = time.monotonic()
-    with cf.ProcessPoolExecutor(max_workers=max(1, jobs)) as pool:
+    with cf.ProcessPoolExecutor(
+        max_workers=max(1, jobs), initializer=kernel_threads, initargs=(jobs,)
+    ) as pool:
         for wave in waves:
             todo = []
-            for r in wave:
+            for r in longest_first(wave, state):
                 n += 1
                 h = run_hash(root, r, common)
                 why = "forced" if force else stale_reason(build, r, state, h)
@@ -641,7 +690,12 @@ def execute_runs(root: Path, runs: list[Run], *, force: bool, only: list[str], j
                 r, res = run_of[fut], fut.result()
                 results[r.output] = res
                 status = "finished" if res["ok"] else "FAILED  "
-                print(f"      {status} in {res['seconds']:.1f} s: build/{r.output}", flush=True)
+                cpu = res.get("cpu", 0.0)
+                cpu_total += cpu
+                print(
+                    f"      {status} in {res['seconds']:.1f} s (CPU {cpu:.1f} s): build/{r.output}",
+                    flush=True,
+                )
                 if not res["ok"]:  # stop: the runs not yet started are skipped
                     for other in run_of:
                         other.cancel()
@@ -656,7 +710,7 @@ def execute_runs(root: Path, runs: list[Run], *, force: bool, only: list[str], j
             for _, r, h in todo:
                 res = results[r.output]
                 if res["ok"] and r.output not in tainted:
-                    install(build, r, h, res["seconds"], state)
+                    install(build, r, h, res["seconds"], state, res.get("cpu"))
                     executed += 1
                     print(f"      recorded: build/{r.output}", flush=True)
                 elif res["ok"]:
@@ -687,7 +741,7 @@ def execute_runs(root: Path, runs: list[Run], *, force: bool, only: list[str], j
     shutil.rmtree(build / ".partial", ignore_errors=True)
     print(
         f"notebooks: {executed} executed, {total - executed} up to date "
-        f"({time.monotonic() - t_all:.1f} s)",
+        f"({time.monotonic() - t_all:.1f} s, CPU {cpu_total:.1f} s)",
         flush=True,
     )
     return executed
@@ -793,15 +847,125 @@ def check_figures(root: Path, runs: list[Run], html: Path) -> list[str]:
     return problems
 
 
-def build_book(root: Path, *, fresh: bool, runs: list[Run] | None = None) -> int:
+# What Sphinx reads is (a subset of) every file of the checkout except these: the outputs, the
+# environment, caches, and the builder's own bookkeeping in build/.
+BOOK_SKIP_DIRS = {
+    ".git",
+    "_build",
+    "__pycache__",
+    ".pytest_cache",
+    ".ruff_cache",
+    ".mypy_cache",
+    ".ipynb_checkpoints",
+    "node_modules",
+}
+BOOK_SKIP_PATHS = {"build/failed", "build/.partial", "build/.lock", "build/" + STATE_NAME}
+BOOK_PACKAGES = ("jupyter-book", "sphinx", "myst-nb", "sphinx-book-theme")
+
+
+def book_inputs_hash(root: Path) -> str:
+    """A hash of everything the HTML book is built from: every file of the checkout (names and
+    contents) except the outputs, ``.venv*``, caches and the build state, plus the versions of
+    the book's packages. When it equals the one recorded by the last successful Sphinx build
+    and ``_build/html`` is there, Sphinx has nothing to do and is not started (a warm
+    ``make book`` then takes about a second instead of Sphinx's start-up and the copy of the
+    HTML). Any other change, even to a file Sphinx does not read, runs Sphinx, which then
+    rebuilds only what changed."""
+    from importlib import metadata
+
+    h = hashlib.sha256(f"book v{HASH_VERSION}\0".encode())
+    for name in BOOK_PACKAGES:
+        try:
+            h.update(f"{name}=={metadata.version(name)}\0".encode())
+        except metadata.PackageNotFoundError:
+            h.update(f"{name} missing\0".encode())
+    for dirpath, dirnames, filenames in os.walk(root):
+        rel_dir = Path(dirpath).relative_to(root)
+        dirnames[:] = sorted(
+            d
+            for d in dirnames
+            if d not in BOOK_SKIP_DIRS
+            and not d.startswith(".venv")
+            and (rel_dir / d).as_posix() not in BOOK_SKIP_PATHS
+        )
+        for name in sorted(filenames):
+            rel = (rel_dir / name).as_posix()
+            if rel in BOOK_SKIP_PATHS or name.startswith((".venv", STATE_NAME)):
+                continue
+            f = Path(dirpath) / name
+            if f.is_file():
+                _hash_file(h, root, f)
+    return h.hexdigest()
+
+
+def book_is_current(root: Path, inputs: str) -> bool:
+    """The last Sphinx build succeeded on exactly these inputs and its HTML is in place."""
+    state = load_state(root / "build")
+    return (
+        state.get("sphinx_ok") is True
+        and state.get("book_inputs") == inputs
+        and (root / "_build" / "html" / "index.html").is_file()
+    )
+
+
+# Sphinx in the child process with ``-j``: jupyter-book's ``build`` command has no jobs option, so
+# its build_sphinx gets ``jobs`` from here. Sphinx reads and writes in parallel only when every
+# extension declares that it may (an undeclared one is a warning, which -W makes an error);
+# these three declare nothing although they are safe: sphinx-mathjax-offline only copies MathJax
+# when the build has finished (in the main process) and sets mathjax_path at set-up,
+# sphinx_jupyterbook_latex adds transforms for the LaTeX builder only, and
+# sphinx_multitoc_numbering patches the toctree numbering, which runs in the main process after
+# reading. A declared "unsafe" is left alone. The child leaves with os._exit once Sphinx has
+# written and closed everything: the interpreter's teardown of Sphinx's objects took seconds.
+SPHINX_CHILD = """
+import functools, os, sys
+jobs = int(sys.argv.pop(1))
+import jupyter_book.sphinx as jbs
+from sphinx.application import Sphinx
+jbs.build_sphinx = functools.partial(jbs.build_sphinx, jobs=jobs)
+SAFE = {"sphinx-mathjax-offline", "sphinx_jupyterbook_latex", "sphinx_multitoc_numbering"}
+allowed = Sphinx.is_parallel_allowed
+def is_parallel_allowed(self, typ):
+    for name in SAFE & set(self.extensions):
+        for attr in ("parallel_read_safe", "parallel_write_safe"):
+            if getattr(self.extensions[name], attr) is None:
+                setattr(self.extensions[name], attr, True)
+    return allowed(self, typ)
+Sphinx.is_parallel_allowed = is_parallel_allowed
+from jupyter_book.cli.main import main
+sys.argv[0] = "jupyter-book"
+try:
+    main(standalone_mode=False)
+    code = 0
+except SystemExit as exc:
+    code = exc.code if isinstance(exc.code, int) else 1
+sys.stdout.flush()
+sys.stderr.flush()
+os._exit(code)
+"""
+
+
+def build_book(
+    root: Path,
+    *,
+    fresh: bool,
+    runs: list[Run] | None = None,
+    jobs: int = 2,
+    inputs: str | None = None,
+) -> int:
     """Run jupyter-book into _build/.staging; swap the HTML into _build/html only on success.
 
-    Output streams into _build/build.log; problems are summarised on failure, and the previous
-    _build/html is then left exactly as it was."""
-    jb = Path(sys.executable).with_name("jupyter-book")
+    Sphinx runs with ``jobs`` processes (reading and writing pages in parallel). Output
+    streams into _build/build.log; problems are summarised on failure, and the previous
+    _build/html is then left exactly as it was. The hash of the book's inputs
+    (:func:`book_inputs_hash`, taken before Sphinx starts) is recorded on success."""
+    inputs = book_inputs_hash(root) if inputs is None else inputs
     staging = root / "_build" / STAGING
     cmd = [
-        str(jb) if jb.exists() else "jupyter-book",
+        sys.executable,
+        "-c",
+        SPHINX_CHILD,
+        str(max(1, jobs)),
         "build",
         str(root),
         "--path-output",
@@ -812,7 +976,7 @@ def build_book(root: Path, *, fresh: bool, runs: list[Run] | None = None) -> int
     ]
     if fresh:
         cmd.append("--all")
-    print("building the book:", " ".join(cmd[1:]), flush=True)
+    print(f"building the book (Sphinx -j {max(1, jobs)}):", " ".join(cmd[4:]), flush=True)
     log_path = root / "_build" / "build.log"
     log_path.parent.mkdir(parents=True, exist_ok=True)
     t0 = time.monotonic()
@@ -841,6 +1005,10 @@ def build_book(root: Path, *, fresh: bool, runs: list[Run] | None = None) -> int
             rc = 1
     state = load_state(root / "build")
     state["sphinx_ok"] = rc == 0
+    if rc == 0:
+        state["book_inputs"] = inputs
+    else:
+        state.pop("book_inputs", None)
     save_state(root / "build", state)
     html = root / "_build" / "html"
     if rc == 0:
@@ -868,12 +1036,30 @@ def build_book(root: Path, *, fresh: bool, runs: list[Run] | None = None) -> int
 
 def swap_in(new_html: Path, html: Path) -> None:
     """Replace ``html`` by a copy of ``new_html`` with two renames (the copy keeps the staging
-    build complete for Sphinx's next incremental build)."""
+    build complete for Sphinx's next incremental build).
+
+    A file the previous ``html`` already holds unchanged (same size and modification time as
+    the staging file it was copied from: ``copy2`` keeps the time) is hard-linked from there
+    instead of copied again. That is safe because a file of ``html`` is never written after
+    its copy (Sphinx writes only into the staging folder), so the old and the new book may
+    share it; a file Sphinx rewrote has a new time and is copied."""
     fresh = html.with_name(".html.new")
     old = html.with_name(".html.old")
     for d in (fresh, old):
         shutil.rmtree(d, ignore_errors=True)
-    shutil.copytree(new_html, fresh, symlinks=True)
+
+    def copy(src: str, dst: str) -> str:
+        prev = html / Path(src).relative_to(new_html)
+        try:
+            a, b = os.stat(src), os.stat(prev, follow_symlinks=False)
+            if (a.st_size, a.st_mtime_ns) == (b.st_size, b.st_mtime_ns):
+                os.link(prev, dst)
+                return dst
+        except OSError:  # not in the previous book, or no hard links here: copy
+            pass
+        return shutil.copy2(src, dst)
+
+    shutil.copytree(new_html, fresh, symlinks=True, copy_function=copy)
     if html.exists():
         os.rename(html, old)
     os.rename(fresh, html)
@@ -922,7 +1108,11 @@ def main(argv: list[str] | None = None) -> int:
         help="execute only runs whose output name, output stem, or template matches (repeatable)",
     )
     ap.add_argument(
-        "--jobs", "-j", type=int, default=2, help="notebooks executed at a time (default 2)"
+        "--jobs",
+        "-j",
+        type=int,
+        default=2,
+        help="notebooks executed at a time, and Sphinx's processes (default 2)",
     )
     ap.add_argument(
         "--no-book", action="store_true", help="execute notebooks only; do not run jupyter-book"
@@ -961,7 +1151,16 @@ def _main(args: argparse.Namespace, root: Path) -> int:
     if args.no_book:
         return 0
     fresh = not load_state(root / "build").get("sphinx_ok", False)
-    rc = build_book(root, fresh=fresh, runs=runs)
+    inputs = book_inputs_hash(root)
+    if not fresh and book_is_current(root, inputs):
+        print(
+            f"book up to date: no input changed since the last build "
+            f"({root / '_build' / 'html' / 'index.html'})",
+            flush=True,
+        )
+        print(f"total {time.monotonic() - t0:.1f} s", flush=True)
+        return 0
+    rc = build_book(root, fresh=fresh, runs=runs, jobs=args.jobs, inputs=inputs)
     print(f"total {time.monotonic() - t0:.1f} s", flush=True)
     return rc
 
