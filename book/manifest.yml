@@ -1,26 +1,9 @@
 # Every notebook execution of the book: template -> output (under build/), with papermill parameters.
 # tools/build_book.py executes these, then builds the book.
+# Listed longest first: two run at a time, and a short run last keeps both workers busy to the
+# end (tools/build_book.py starts them in this order on a first build, later by the CPU time
+# each took last).
 runs:
-  - template: notebooks/bench.ipynb
-    output: notebooks/bench.ipynb
-    parameters: {}
-    depends: [data/bench_table1.csv, data/bench_table2.csv, data/bench_printed.csv, data/floor_parameters.yml, data/uncertainty_ranges.yml]
-  - template: notebooks/comfort_design.ipynb
-    output: notebooks/comfort_design.ipynb
-    parameters: {}
-    depends: [data/floor_parameters.yml, data/iso2631_table3.csv]
-  - template: notebooks/resonance_maps.ipynb
-    output: notebooks/resonance_maps.ipynb
-    parameters: {}
-    depends: [data/floor_parameters.yml, data/uncertainty_ranges.yml]
-  - template: notebooks/sensitivity.ipynb
-    output: notebooks/sensitivity.ipynb
-    parameters: {}
-    depends: [data/floor_parameters.yml, data/uncertainty_ranges.yml]
-  - template: notebooks/floor_schematics.ipynb
-    output: notebooks/floor_schematics.ipynb
-    parameters: {}
-    depends: [data/floor_parameters.yml]
   - template: notebooks/time_response.ipynb
     output: notebooks/time_response_v2.ipynb
     title: "Time responses of variant 2, absorbers as printed (Fig. 7)"
@@ -31,6 +14,31 @@ runs:
     title: "Time responses of variant 2, bench-corrected absorbers (Fig. 7)"
     parameters: {variant: 2, preset: bench_corrected}
     depends: [data/floor_parameters.yml]
+  - template: notebooks/inverse_fit.ipynb
+    output: notebooks/inverse_fit.ipynb
+    title: "The inverse question: could any floor give all the paper's numbers?"
+    parameters: {}
+    depends: [data/paper_claims.yml, data/floor_parameters.yml]
+  - template: notebooks/comfort_design.ipynb
+    output: notebooks/comfort_design.ipynb
+    parameters: {}
+    depends: [data/floor_parameters.yml, data/iso2631_table3.csv]
+  - template: derivation/transfer_functions.ipynb
+    output: derivation/transfer_functions.ipynb
+    parameters: {}
+    depends: [derivation/lagrange_chain.py, data/floor_parameters.yml]
+  - template: notebooks/resonance_maps.ipynb
+    output: notebooks/resonance_maps.ipynb
+    parameters: {}
+    depends: [data/floor_parameters.yml, data/uncertainty_ranges.yml]
+  - template: derivation/lagrange.ipynb
+    output: derivation/lagrange.ipynb
+    parameters: {}
+    depends: [derivation/lagrange_chain.py, data/floor_parameters.yml]
+  - template: notebooks/sensitivity.ipynb
+    output: notebooks/sensitivity.ipynb
+    parameters: {}
+    depends: [data/floor_parameters.yml, data/uncertainty_ranges.yml]
   - template: notebooks/layer_afr.ipynb
     output: notebooks/layer_afr_v1.ipynb
     title: "Layer AFRs of variant 1, the five-layer floor (Fig. 8a)"
@@ -41,33 +49,28 @@ runs:
     title: "Layer AFRs of variant 2, the seven-layer floor (Fig. 8b)"
     parameters: {variant: 2}
     depends: [data/floor_parameters.yml, data/uncertainty_ranges.yml]
+  - template: notebooks/bench.ipynb
+    output: notebooks/bench.ipynb
+    parameters: {}
+    depends: [data/bench_table1.csv, data/bench_table2.csv, data/bench_printed.csv, data/floor_parameters.yml, data/uncertainty_ranges.yml]
   - template: notebooks/afr_comparison.ipynb
     output: notebooks/afr_comparison.ipynb
+    parameters: {}
+    depends: [data/floor_parameters.yml]
+  - template: notebooks/performance.ipynb
+    output: notebooks/performance.ipynb
+    parameters: {}
+    depends: [data/performance_full_size.json, data/floor_parameters.yml]
+  - template: notebooks/floor_schematics.ipynb
+    output: notebooks/floor_schematics.ipynb
+    parameters: {}
+    depends: [data/floor_parameters.yml]
+  - template: notebooks/own_floor.ipynb
+    output: notebooks/own_floor.ipynb
+    title: "A floor that is not the paper's: the computation"
     parameters: {}
     depends: [data/floor_parameters.yml]
   - template: notebooks/scorecard.ipynb
     output: notebooks/scorecard.ipynb
     parameters: {}
     depends: [data/paper_claims.yml, data/eq13_printed.csv, data/floor_parameters.yml, data/bench_table1.csv, data/bench_table2.csv, data/bench_printed.csv, build/notebooks/bench.ipynb, build/notebooks/time_response_v2.ipynb, build/notebooks/time_response_v2_bench.ipynb, build/notebooks/afr_comparison.ipynb, build/notebooks/resonance_maps.ipynb]
-  - template: notebooks/inverse_fit.ipynb
-    output: notebooks/inverse_fit.ipynb
-    title: "The inverse question: could any floor give all the paper's numbers?"
-    parameters: {}
-    depends: [data/paper_claims.yml, data/floor_parameters.yml]
-  - template: derivation/lagrange.ipynb
-    output: derivation/lagrange.ipynb
-    parameters: {}
-    depends: [derivation/lagrange_chain.py, data/floor_parameters.yml]
-  - template: derivation/transfer_functions.ipynb
-    output: derivation/transfer_functions.ipynb
-    parameters: {}
-    depends: [derivation/lagrange_chain.py, data/floor_parameters.yml]
-  - template: notebooks/performance.ipynb
-    output: notebooks/performance.ipynb
-    parameters: {}
-    depends: [data/performance_full_size.json, data/floor_parameters.yml]
-  - template: notebooks/own_floor.ipynb
-    output: notebooks/own_floor.ipynb
-    title: "A floor that is not the paper's: the computation"
-    parameters: {}
-    depends: [data/floor_parameters.yml]
