@@ -50,6 +50,9 @@ __all__ = [
     "characteristic_polynomial",
     "link_impedances",
     "continuants",
+    "ring",
+    "ring_det",
+    "same_fraction",
     "transfer_functions",
     "numeric_matrices",
     "numeric_transfer",
@@ -147,7 +150,8 @@ def build_chain(n, coord_names=None, mass_names=None, link_names=None, base_name
 
 
 def paper_chain(variant=2, equal_plywood=True) -> Chain:
-    """The paper's chain with its own names (Fig. 4, eq. 9-13).
+    """The paper's chain with its own names (Fig. 4, eq. 9-13); the base is ``y_0`` (the
+    book's notation; the printed eq. 13 writes it ``y_o``).
 
     Variant 2 (seven layers): coordinates ``y_3, y_51, y_52, y_p`` (beams,
     plywood 1, plywood 2, floor under the passenger), links 2, 4, 6, 7 (rubber
@@ -165,7 +169,6 @@ def paper_chain(variant=2, equal_plywood=True) -> Chain:
             coord_names=["3", "51", "52", "p"],
             mass_names=["3", *plywood, "p"],
             link_names=["2", "4", "6", "7"],
-            base_name="o",
         )
     if variant == 1:
         return build_chain(
@@ -173,7 +176,6 @@ def paper_chain(variant=2, equal_plywood=True) -> Chain:
             coord_names=["3", "5", "p"],
             mass_names=["3", "5", "p"],
             link_names=["2", "4", "7"],
-            base_name="o",
         )
     raise ValueError(f"variant: got {variant!r}, expected 1 (five-layer floor) or 2 (seven-layer)")
 
@@ -217,6 +219,19 @@ def lagrange_equations(chain: Chain):
     return out
 
 
+def _key(chain: Chain) -> tuple:
+    return (
+        tuple(chain.coords),
+        chain.base,
+        tuple(chain.masses),
+        tuple(chain.stiffness),
+        tuple(chain.damping),
+    )
+
+
+_MATRICES: dict = {}
+
+
 def matrices(chain: Chain):
     """Matrix form ``M q'' + B q' + C q = b0 y0' + c0 y0`` of the Lagrange equations.
 
@@ -225,9 +240,15 @@ def matrices(chain: Chain):
     M, B, C : sympy.Matrix, shape (n, n)
     b0, c0 : sympy.Matrix, shape (n, 1)
 
-    The split is checked: the Lagrange equations minus the matrix form vanish
-    identically (a ``RuntimeError`` otherwise).
+    The split is checked exactly: the Lagrange equations minus the matrix form, expanded,
+    vanish term by term (a ``RuntimeError`` otherwise). Both sides are polynomials in the
+    symbols and the coordinates and their derivatives, so ``expand`` decides the equality;
+    no ``simplify``. The result is remembered per chain (the same symbols give the same
+    matrices), so the LaTeX helpers can ask for it row by row.
     """
+    key = _key(chain)
+    if key in _MATRICES:
+        return tuple(m.copy() for m in _MATRICES[key])
     eqs = lagrange_equations(chain)
     q = chain.coords
     qd = [_velocity(x) for x in q]
@@ -235,7 +256,7 @@ def matrices(chain: Chain):
     y0, y0d = chain.base, _velocity(chain.base)
 
     def coeff(expr, var):
-        return sp.expand(expr).coeff(var)
+        return expr.coeff(var)  # eqs are expanded already
 
     n = chain.n
     # Coefficients of the highest derivatives first, so that y_i' is not confused with y_i''.
@@ -246,9 +267,10 @@ def matrices(chain: Chain):
     c0 = sp.Matrix(n, 1, lambda i, _: -coeff(eqs[i], y0))
     qv, qdv, qddv = sp.Matrix(q), sp.Matrix(qd), sp.Matrix(qdd)
     residual = sp.Matrix(eqs) - (M * qddv + B * qdv + C * qv - b0 * y0d - c0 * y0)
-    if sp.simplify(residual) != sp.zeros(n, 1):
+    if residual.applyfunc(sp.expand) != sp.zeros(n, 1):
         raise RuntimeError("matrix form does not reproduce the Lagrange equations")
-    return M, B, C, b0, c0
+    _MATRICES[key] = (M, B, C, b0, c0)
+    return tuple(m.copy() for m in _MATRICES[key])
 
 
 def cauchy_form(chain: Chain):
@@ -257,11 +279,14 @@ def cauchy_form(chain: Chain):
     Returns a list of ``(q_i'', rhs_i)`` pairs.
     """
     M, B, C, b0, c0 = matrices(chain)
+    if not M.is_diagonal():
+        raise RuntimeError("the mass matrix of a chain is diagonal")
     q = sp.Matrix(chain.coords)
     qd = sp.Matrix([_velocity(x) for x in chain.coords])
     y0, y0d = chain.base, _velocity(chain.base)
-    rhs = M.inv() * (b0 * y0d + c0 * y0 - B * qd - C * q)
-    return [(sp.diff(x, t, 2), sp.expand(r)) for x, r in zip(chain.coords, rhs, strict=True)]
+    forces = b0 * y0d + c0 * y0 - B * qd - C * q
+    # M is diagonal (one mass per coordinate): row i divided by m_i, no matrix inverse
+    return [(sp.diff(x, t, 2), sp.expand(forces[i] / M[i, i])) for i, x in enumerate(chain.coords)]
 
 
 def paper_eq13(chain: Chain | None = None):
@@ -299,18 +324,50 @@ def dynamic_matrix(chain: Chain):
     return M * s**2 + B * s + C, b0 * s + c0
 
 
-def characteristic_polynomial(chain: Chain, method="det"):
+def characteristic_polynomial(chain: Chain, method="continuant"):
     """``det(M s^2 + B s + C)`` as a polynomial in ``s`` (a ``sympy.Poly``).
 
-    ``method="det"`` expands the general determinant; ``"continuant"`` uses the
-    chain recursion of :func:`continuants` (same polynomial, faster).
+    ``method="continuant"`` (default) uses the chain recursion of :func:`continuants`;
+    ``"det"`` the general determinant of ``Z(s)``, computed exactly in the polynomial ring
+    (:func:`ring_det`): the same polynomial, the second a check of the first for short chains.
     """
     if method == "continuant":
         return continuants(chain, as_poly=True)[0]
     if method != "det":
         raise ValueError(f"method: got {method!r}, expected 'det' or 'continuant'")
     Z, _ = dynamic_matrix(chain)
-    return sp.Poly(sp.expand(Z.det(method="berkowitz")), s)
+    return sp.Poly(ring_det(Z, chain), s, domain=sp.ZZ[tuple(chain.parameters)])
+
+
+def ring(chain: Chain):
+    """The polynomial ring ``ZZ[s, parameters]`` in which the chain's algebra is exact."""
+    return sp.ZZ[(s, *chain.parameters)]
+
+
+def ring_det(Z: sp.Matrix, chain: Chain) -> sp.Expr:
+    """``det Z`` of a matrix of polynomials in ``s`` and the chain's symbols, expanded.
+
+    Computed in the polynomial ring (SymPy's ``DomainMatrix``, fraction-free elimination):
+    exact, and much faster than the general determinant of expressions (Berkowitz plus
+    ``expand``) for the paper's chains; its cost still grows steeply with ``n``
+    (n = 4: 0.06 s, n = 6: about 8 s per determinant on this machine), which is why the
+    book's chains use :func:`continuants` and this only checks them for n <= 4.
+    """
+    from sympy.polys.matrices import DomainMatrix
+
+    return DomainMatrix.from_Matrix(Z).convert_to(ring(chain)).det().as_expr()
+
+
+def same_fraction(a, b, chain: Chain) -> bool:
+    """``a == b`` exactly, for two ratios of polynomials in ``s`` and the chain's symbols.
+
+    Cross-multiplied in the polynomial ring: ``num(a) den(b) - num(b) den(a) == 0``. Exact,
+    no ``simplify`` (nor ``together`` of the difference).
+    """
+    R = ring(chain)
+    (na, da), (nb, db) = sp.fraction(a), sp.fraction(b)
+    poly = [R.from_sympy(sp.expand(x)) for x in (na, da, nb, db)]
+    return poly[0] * poly[3] - poly[2] * poly[1] == R.zero
 
 
 def link_impedances(chain: Chain):
@@ -343,16 +400,18 @@ def continuants(chain: Chain, as_poly=False):
     return out if as_poly else [e.as_expr() for e in out]
 
 
-def transfer_functions(chain: Chain, method="cramer"):
+def transfer_functions(chain: Chain, method="continuant"):
     """``H_i(s) = Y_i(s) / Y_0(s)`` for every mass, as ``N_i(s) / Delta(s)``.
 
     Parameters
     ----------
-    method : {"cramer", "continuant"}
-        ``"cramer"``: Cramer's rule on ``Z(s) Y = u(s) Y_0`` with general
-        determinants (independent of the chain structure; the numerator is
-        factored). ``"continuant"``: the chain's closed form
-        ``H_i = z_1 z_2 ... z_i E_{i+1} / E_1`` (fast for long chains).
+    method : {"continuant", "cramer"}
+        ``"continuant"`` (default): the chain's closed form
+        ``H_i = z_1 z_2 ... z_i E_{i+1} / E_1`` (milliseconds, any length).
+        ``"cramer"``: Cramer's rule on ``Z(s) Y = u(s) Y_0`` with general determinants,
+        independent of the chain structure, computed exactly in the polynomial ring
+        (:func:`ring_det`; numerator and denominator expanded): the check of the closed form
+        for short chains.
 
     Returns
     -------
@@ -365,13 +424,12 @@ def transfer_functions(chain: Chain, method="cramer"):
     if method != "cramer":
         raise ValueError(f"method: got {method!r}, expected 'cramer' or 'continuant'")
     Z, u = dynamic_matrix(chain)
-    delta = sp.expand(Z.det(method="berkowitz"))
+    delta = ring_det(Z, chain)
     out = []
     for i in range(chain.n):
         Zi = Z.copy()
         Zi[:, i] = u
-        num = sp.factor(sp.expand(Zi.det(method="berkowitz")))
-        out.append(num / delta)
+        out.append(ring_det(Zi, chain) / delta)
     return out
 
 
@@ -412,20 +470,27 @@ def numeric_matrices(chain: Chain):
     return evaluate
 
 
-def numeric_transfer(chain: Chain, transfer=None, method="cramer"):
+def numeric_transfer(chain: Chain, transfer=None, method="continuant"):
     """A numeric function ``f(s_values, masses, stiffness, damping) -> H`` of shape (len(s), n).
 
     ``s_values`` are complex Laplace variables (``1j * omega`` for the AFR).
     ``transfer`` defaults to :func:`transfer_functions` of the chain (with ``method``).
+    Each ``N_i / Delta`` is evaluated as its numerator over its denominator, and a denominator
+    the transfer functions share (``Delta``) is turned into code once: printing the expanded
+    ``Delta`` of a six-mass chain once per mass took seconds.
     """
     H = transfer_functions(chain, method=method) if transfer is None else transfer
-    fn = sp.lambdify([s, *chain.parameters], H, modules="numpy")
+    fractions = [sp.fraction(h) for h in H]
+    dens = list(dict.fromkeys(d for _, d in fractions))
+    which = [dens.index(d) for _, d in fractions]
+    fn = sp.lambdify([s, *chain.parameters], [n for n, _ in fractions] + dens, modules="numpy")
 
     def evaluate(s_values, masses, stiffness, damping):
         p = _as_params(chain, masses, stiffness, damping)
         sv = np.asarray(s_values, dtype=complex).reshape(-1)
-        cols = [np.broadcast_to(np.asarray(h, dtype=complex), sv.shape) for h in fn(sv, *p)]
-        return np.stack(cols, axis=-1)
+        vals = [np.broadcast_to(np.asarray(v, dtype=complex), sv.shape) for v in fn(sv, *p)]
+        nums, den = vals[: len(H)], vals[len(H) :]
+        return np.stack([num / den[k] for num, k in zip(nums, which, strict=True)], axis=-1)
 
     return evaluate
 

@@ -1,8 +1,9 @@
 """floorlib's numeric chain against the independent SymPy derivation (derivation/lagrange_chain.py).
 
 The SymPy side starts from the energies (paper eq. 10-12), applies Lagrange's equation (eq. 8)
-and gets the matrices and the transfer functions by algebra (Cramer's rule on general
-determinants, or the chain's continuant recursion, which is checked against Cramer). floorlib
+and gets the matrices and the transfer functions by algebra (the chain's continuant recursion,
+checked exactly against Cramer's rule on general determinants for n = 3, 4 and the paper's two
+chains). floorlib
 assembles the matrices directly and computes the response with its own recursion. They must
 agree to 1e-10 relative at many seeded random parameter points; and the comparison must fail
 when floorlib's assembly is perturbed.
@@ -39,10 +40,8 @@ def symbolic():
     """Lambdified SymPy matrices and transfer functions for chains of 3, 4 and 6 masses.
 
     The transfer functions come from the chain's continuant recursion (milliseconds), which
-    ``test_continuant_equals_cramer_*`` proves equal to Cramer's rule on the general
-    determinants: exactly (symbolic difference zero) at n = 3, numerically at n = 4. (Before,
-    this fixture built Cramer's forms for n = 3 and 4 itself, and the n = 4 test built them
-    again: 2.4 s of SymPy each on this machine.)
+    ``test_continuant_equals_cramer_exactly`` proves equal to Cramer's rule on the general
+    determinants, exactly, at n = 3 and 4 and for the paper's chains.
     """
     out = {}
     for n in (3, 4, 6):
@@ -96,37 +95,75 @@ def test_paper_floor_matches_sympy_in_paper_names(variant):
     assert worst < RTOL, f"variant {variant}: floorlib differs from SymPy by {worst:.2e}"
 
 
-def test_continuant_equals_cramer_exactly():
-    """At n = 3 the continuant's transfer functions are Cramer's, term for term (no simplify:
-    the numerator of the difference, brought over one denominator and expanded, is 0)."""
-    ch = lc.build_chain(3)
-    cramer = lc.transfer_functions(ch, method="cramer")
-    continuant = lc.transfer_functions(ch, method="continuant")
+@pytest.mark.parametrize(
+    "chain",
+    [lc.build_chain(3), lc.build_chain(4), lc.paper_chain(1), lc.paper_chain(2)],
+    ids=["n3", "n4", "variant1", "variant2"],
+)
+def test_continuant_equals_cramer_exactly(chain):
+    """The continuant's transfer functions and characteristic polynomial are Cramer's, exactly.
+
+    Cramer's rule with general determinants knows nothing of the chain's structure; both are
+    compared cross-multiplied in the polynomial ring (no simplify). This replaced a numeric
+    comparison at n = 4 (lambdified Cramer at 10 random points) and a ``together`` of the
+    difference at n = 3: the exact check is stronger and takes a fraction of a second, because
+    the determinants are computed in the polynomial ring, not as expressions."""
+    cramer = lc.transfer_functions(chain, method="cramer")
+    continuant = lc.transfer_functions(chain, method="continuant")
     for a, b in zip(cramer, continuant, strict=True):
-        assert lc.sp.expand(lc.sp.numer(lc.sp.together(a - b))) == 0
+        assert lc.same_fraction(a, b, chain)
+    det = lc.characteristic_polynomial(chain, method="det")
+    assert det == lc.characteristic_polynomial(chain, method="continuant")
+    assert det.degree() == 2 * chain.n
 
 
-def test_continuant_equals_cramer_numerically():
-    """The fast closed form used for every chain in these tests equals general Cramer algebra."""
-    ch = lc.build_chain(4)
-    a = lc.numeric_transfer(ch, method="cramer")
-    c = lc.numeric_transfer(ch, method="continuant")
-    rng = np.random.default_rng(7)
-    for _ in range(10):
-        m, k, b = random_chain(rng, 4)
-        s = 2j * np.pi * FREQS
-        assert rel_err(c(s, m, k, b), a(s, m, k, b)) < 1e-12
+def test_the_exact_comparison_can_fail():
+    """same_fraction tells different transfer functions apart (one link's sign, one mass)."""
+    ch = lc.build_chain(3)
+    H = lc.transfer_functions(ch)
+    assert not lc.same_fraction(H[0], H[1], ch)
+    C1 = ch.stiffness[0]
+    assert not lc.same_fraction(H[2], H[2].subs(C1, -C1), ch)
+    assert not lc.same_fraction(H[2], H[2].subs(ch.masses[1], 2 * ch.masses[1]), ch)
 
 
 def test_static_limit_and_roll_off_from_the_algebra():
-    """H_i(0) = 1 and H_i ~ prod(beta_k) / prod(m_k) / s^i at high frequency (-20 i dB/dec)."""
+    """H_i(0) = 1 and H_i ~ prod(beta_k) / prod(m_k) / s^i at high frequency (-20 i dB/dec).
+
+    Read exactly from the numerator and denominator as polynomials in s: the values at s = 0
+    and the leading coefficients (before: ``simplify`` and ``limit``, seconds of SymPy)."""
     ch = lc.build_chain(4)
     H = lc.transfer_functions(ch, method="continuant")
     for i, h in enumerate(H):
-        assert lc.sp.simplify(h.subs(lc.s, 0)) == 1
-        lead = lc.sp.limit(h * lc.s ** (i + 1), lc.s, lc.sp.oo)
+        num, den = (lc.sp.Poly(lc.sp.expand(x), lc.s) for x in lc.sp.fraction(h))
+        assert lc.sp.expand(num.eval(0) - den.eval(0)) == 0  # H_i(0) = 1
+        assert den.degree() - num.degree() == i + 1  # relative degree i + 1 (mass i + 1)
         expect = lc.sp.Mul(*ch.damping[: i + 1]) / lc.sp.Mul(*ch.masses[: i + 1])
-        assert lc.sp.simplify(lead - expect) == 0
+        assert lc.sp.expand(num.LC() - expect * den.LC()) == 0
+
+
+def test_matrices_and_cauchy_form_of_a_chain():
+    """Diagonal M, tridiagonal symmetric B and C with the chain's pattern, the base in row 1
+    only; the Cauchy form times M gives back the matrix form."""
+    ch = lc.build_chain(5)
+    M, B, C, b0, c0 = lc.matrices(ch)
+    k, b = ch.stiffness, ch.damping
+    assert M == lc.sp.diag(*ch.masses)
+    for X, links in ((C, k), (B, b)):
+        assert X == X.T
+        for i in range(ch.n):
+            above = links[i + 1] if i + 1 < ch.n else 0
+            assert lc.sp.expand(X[i, i] - links[i] - above) == 0
+            if i + 1 < ch.n:
+                assert X[i, i + 1] == -links[i + 1]
+        assert all(X[i, j] == 0 for i in range(ch.n) for j in range(ch.n) if abs(i - j) > 1)
+    assert list(c0) == [k[0], 0, 0, 0, 0] and list(b0) == [b[0], 0, 0, 0, 0]
+    q = ch.coords
+    for i, (qdd, rhs) in enumerate(lc.cauchy_form(ch)):
+        assert qdd == lc.sp.diff(q[i], lc.t, 2)
+        row = sum(B[i, j] * lc.sp.diff(q[j], lc.t) + C[i, j] * q[j] for j in range(ch.n))
+        force = b0[i] * lc.sp.diff(ch.base, lc.t) + c0[i] * ch.base - row
+        assert lc.sp.expand(M[i, i] * rhs - force) == 0
 
 
 # --- the comparison can fail: perturb floorlib's assembly and it must be caught -------------
