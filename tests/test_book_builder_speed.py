@@ -53,6 +53,7 @@ def test_book_inputs_hash_ignores_outputs_caches_and_bookkeeping(checkout):
         "build/.lock",
         "build/.partial/notebooks/x/x.ipynb",
         "build/failed/notebooks/x.ipynb",
+        "build/notebooks/_glued/nb__fig.png",  # written by tools/glued_figure.py in Sphinx
         "floorlib/__pycache__/kernels.nbi",
         ".venv/lib/x.py",
         ".git/HEAD",

@@ -860,6 +860,7 @@ BOOK_SKIP_DIRS = {
     "node_modules",
 }
 BOOK_SKIP_PATHS = {"build/failed", "build/.partial", "build/.lock", "build/" + STATE_NAME}
+GLUED_DIR = "_glued"
 BOOK_PACKAGES = ("jupyter-book", "sphinx", "myst-nb", "sphinx-book-theme")
 
 
@@ -887,6 +888,9 @@ def book_inputs_hash(root: Path) -> str:
             if d not in BOOK_SKIP_DIRS
             and not d.startswith(".venv")
             and (rel_dir / d).as_posix() not in BOOK_SKIP_PATHS
+            # the images tools/glued_figure.py writes under build/ while Sphinx reads: derived
+            # from the executed notebooks (hashed), they would make every build look changed
+            and not (d == GLUED_DIR and rel_dir.parts[:1] == ("build",))
         )
         for name in sorted(filenames):
             rel = (rel_dir / name).as_posix()
