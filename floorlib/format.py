@@ -26,7 +26,7 @@ import numbers
 import re
 from decimal import ROUND_HALF_UP, Decimal
 
-__all__ = ["format_number", "format_unit", "formatter"]
+__all__ = ["format_number", "format_range", "format_unit", "formatter"]
 
 _SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
 _MINUS = "\u2212"  # the minus sign, not the hyphen
@@ -153,6 +153,52 @@ def format_number(
                 power = str(exponent).translate(_SUPERSCRIPT)
                 text = f"{sign}{mantissa}{_NBSP}×{_NBSP}10{power}"
     return f"{text}{sep}{u}" if u else text
+
+
+def format_range(low, high, unit: str = "", sig: int = 3, **options) -> str:
+    """An interval ``low``–``high`` (or an open one, ``≥ low`` / ``≤ high``), unit written once.
+
+    Both ends go through :func:`format_number`, so an interval reads like a number: ``8–22 Hz``,
+    ``≥ 1``, ``1.2 × 10⁵ to 3.4 × 10⁵ N/m`` (``to`` where an end has a power of ten or a minus
+    sign, which an en dash would run into).
+
+    Parameters
+    ----------
+    low, high : float or None
+        The ends [in ``unit``]; ``None`` for an open end (not both). NaN and infinity raise
+        ``ValueError``.
+    unit : str
+        As for :func:`format_number`, written once after the upper end.
+    sig : int
+        Significant figures of each end.
+    **options
+        Further keywords of :func:`format_number` (``trim``, ``plain_range``, ``style``).
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> format_range(8.0, 22.0, "Hz", sig=2).replace("\\xa0", " ")
+    '8.0–22 Hz'
+    >>> format_range(None, 0.0).replace("\\xa0", " "), format_range(1.0, None, sig=1)[0]
+    ('≤ 0', '≥')
+    """
+    if low is None and high is None:
+        raise ValueError("low = None, high = None: expected at least one end of the interval")
+    sep = " " if options.get("style") == "mathtext" else _NBSP
+    u = (unit if options.get("style") == "mathtext" else format_unit(unit)) if unit else ""
+    tail = f"{sep}{u}" if u else ""
+    if low is None:
+        return f"≤{sep}{format_number(high, sig=sig, name='high', **options)}{tail}"
+    if high is None:
+        return f"≥{sep}{format_number(low, sig=sig, name='low', **options)}{tail}"
+    a = format_number(low, sig=sig, name="low", **options)
+    b = format_number(high, sig=sig, name="high", **options)
+    if any(c in a + b for c in ("×", _MINUS, "-", "$")):
+        return f"{a} to {b}{tail}"
+    return f"{a}–{b}{tail}"
 
 
 def _trim(digits: str) -> str:

@@ -139,6 +139,26 @@ def test_formatter_for_table_columns():
     assert [plain(f(x)) for x in (19.87, 0.0, 1.2e5)] == ["20 Hz", "0 Hz", "1.2 × 10⁵ Hz"]
 
 
+def test_intervals_write_the_unit_once_and_refuse_nan():
+    from floorlib.format import format_range
+
+    assert plain(format_range(8.0, 22.0, "Hz", sig=2, trim=True)) == "8–22 Hz"
+    assert plain(format_range(15.04, 21.96, "Hz", sig=3)) == "15.0–22.0 Hz"
+    assert plain(format_range(None, 0.0)) == "≤ 0"  # open ends
+    assert plain(format_range(1.0, None, "N/m", sig=1)) == "≥ 1 N/m"
+    # an en dash would run into a power of ten or a minus sign: "to" instead
+    assert plain(format_range(1.2e5, 3.4e5, "N/m", sig=2)) == "1.2 × 10⁵ to 3.4 × 10⁵ N/m"
+    assert plain(format_range(-0.5, 0.5, sig=1)) == "-0.5 to 0.5"
+    assert plain(format_range(0.0, 0.0, "m")) == "0–0 m"
+    assert " " not in format_range(8.0, 22.0, "Hz")  # no line break inside the interval
+    with pytest.raises(ValueError, match=r"low = nan: expected a finite number"):
+        format_range(math.nan, 1.0)
+    with pytest.raises(ValueError, match=r"high = inf"):
+        format_range(1.0, math.inf)
+    with pytest.raises(ValueError, match="at least one end"):
+        format_range(None, None)
+
+
 def test_glue_number_glues_the_text_without_quotes(monkeypatch):
     import myst_nb
     from IPython.core.formatters import PlainTextFormatter

@@ -14,6 +14,7 @@ from notebook_runner import execute
 import floorlib as fl
 from floorlib import bench
 from floorlib.book.glued import read_glue
+from floorlib.format import format_number
 from floorlib.paper import claims as paper_claims
 from floorlib.paper import scorecard as sc
 
@@ -91,11 +92,21 @@ def test_number_against_interval_is_an_error():
 
 
 def test_formatting():
+    # the scorecard writes numbers through the book's one formatter (floorlib.format): 4
+    # significant figures, trailing zeros dropped, a power of ten as "× 10ⁿ" outside 10⁻³-10⁴
+    # (the old middle-dot form 1.027·10⁸ and the grouped 190 835 were a second formatter)
     assert sc.format_value((8.0, 22.0), "Hz") == "8–22\u00a0Hz"
-    assert sc.format_value(102715100.0, "N/m") == "1.027·10⁸\u00a0N/m"
-    assert sc.format_value(190835.0, "N*s/m") == "190\u202f835\u00a0N·s/m"
-    assert sc.format_value((None, 0.0), "-") == "≤ 0"
-    assert sc.format_value(0.0005, "s") == "0.0005\u00a0s"
+    assert sc.format_value(102715100.0, "N/m") == "1.027\u00a0×\u00a010⁸\u00a0N/m"
+    assert sc.format_value(190835.0, "N*s/m") == "1.908\u00a0×\u00a010⁵\u00a0N·s/m"
+    assert sc.format_value((None, 0.0), "-") == "≤\u00a00"
+    assert sc.format_value(0.0005, "s") == "5\u00a0×\u00a010⁻⁴\u00a0s"
+    assert sc.format_value(0.482, "-") == "0.482"  # a pure number: no unit written
+    assert sc.format_value(4.0, "1/m^2") == "4\u00a0units/m²"
+    assert sc.format_value(None) == ""
+    # the same text as the prose formatter gives: one formatter, not two
+    assert sc.format_value(47710.0, "N/m") == format_number(47710.0, "N/m", sig=4, trim=True)
+    with pytest.raises(ValueError, match="finite"):
+        sc.format_value(float("nan"), "Hz")
     assert sc.tolerance_text({"rel": 0.005}) == "± 0.5 %"
     assert sc.tolerance_text({"abs": 0.0}) == "exact"
     assert sc.tolerance_text({"abs": 5.0}, "% of the peak", paper=0.0) == "≤ 5 %"

@@ -41,7 +41,7 @@ import yaml
 
 from .. import bench, design, metrics
 from ..floor import Floor, chain
-from ..format import format_number
+from ..format import format_number, format_range
 from ..model import chain_matrices
 from ..response import resonance, transmissibility
 from . import claims as paper_claims
@@ -212,7 +212,8 @@ class Computed:
 
 
 # ----------------------------------------------------------------------------- formatting
-_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+# numbers go through the book's one formatter (floorlib.format): 4 significant figures, trailing
+# zeros dropped, powers of ten as 1.027 × 10⁸; this table only says how a claim's unit is shown
 _UNIT_TEXT = {
     "Hz": "Hz",
     "s": "s",
@@ -224,49 +225,54 @@ _UNIT_TEXT = {
     "1/m^2": "units/m²",
     "%": "%",
 }
+_SIG = 4  # the scorecard compares printed numbers of up to 4 figures (0.482, 2.25, 47 710)
 
 
 def _number(x: float) -> str:
-    if x == 0:
-        return "0"
-    a = abs(x)
-    if a >= 1e6 or a < 1e-4:
-        e = math.floor(math.log10(a))
-        mant = x / 10.0**e
-        if round(abs(mant), 3) >= 10:  # 9.9996 rounds up to the next decade
-            e, mant = e + 1, mant / 10
-        return f"{mant:.4g}·10{str(e).translate(_SUPERSCRIPT)}"
-    if a >= 1e4:
-        return f"{x:,.0f}".replace(",", "\u202f")
-    return f"{x:.4g}"
+    return format_number(x, sig=_SIG, trim=True)
 
 
 def format_value(value, unit: str = "") -> str:
     """A number or interval as a reader reads it, with its unit when it is a physical one.
+
+    A thin layer over :func:`floorlib.format.format_number` and
+    :func:`floorlib.format.format_range` (4 significant figures, trailing zeros dropped): it
+    names the claim's unit (``"1/m^2"`` -> units/m²; ``"-"`` and other pure-number units are
+    not written) and shows ``None`` as an empty cell.
+
+    Parameters
+    ----------
+    value : float, (lo, hi) or None
+        A number or an interval [in ``unit``]; ``None`` for an open end of an interval.
+    unit : str
+        The claim's unit as in ``data/paper_claims.yml``.
+
+    Returns
+    -------
+    str
 
     Examples
     --------
     >>> format_value((8.0, 22.0), "Hz")  # a no-break space before the unit
     '8–22\xa0Hz'
     >>> format_value(102715100.0, "N/m").replace("\xa0", " ")
-    '1.027·10⁸ N/m'
-    >>> format_value((1.0, None), "-")
+    '1.027 × 10⁸ N/m'
+    >>> format_value((1.0, None), "-").replace("\xa0", " ")
     '≥ 1'
     """
     if value is None:
         return ""
+    u = _UNIT_TEXT.get(unit, "")
     if isinstance(value, tuple):
         lo, hi = value
-        if lo is None:
-            text = f"≤ {_number(hi)}"
-        elif hi is None:
-            text = f"≥ {_number(lo)}"
-        else:
-            text = f"{_number(lo)}–{_number(hi)}"
-    else:
-        text = _number(float(value))
-    u = _UNIT_TEXT.get(unit)
-    return f"{text}\u00a0{u}" if u else text  # no line break between a number and its unit
+        return format_range(
+            None if lo is None else float(lo),
+            None if hi is None else float(hi),
+            u,
+            sig=_SIG,
+            trim=True,
+        )
+    return format_number(float(value), u, sig=_SIG, trim=True)
 
 
 def tolerance_text(tolerance: dict, unit: str = "", paper=None) -> str:
