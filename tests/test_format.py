@@ -170,3 +170,21 @@ def test_glue_number_glues_the_text_without_quotes(monkeypatch):
     assert plain(PlainTextFormatter()(glued["k_abs"])) == "2.57 × 10⁷ N/m"
     with pytest.raises(ValueError, match=r"k_abs = nan"):
         nf.glue_number("k_abs", math.nan)
+
+
+def test_table_drops_row_numbers_formats_numbers_and_shows_no_nan():
+    import pandas as pd
+
+    frame = pd.DataFrame(
+        {"k": [2.5679e7, math.nan, -0.5], "name": ["a", "b", "c"], "n": [1, 2, 3]}, index=[4, 0, 9]
+    )
+    html = nf.table(frame, units={"k": "N/m"}).to_html()
+    assert "k [N/m]" in html  # the unit in the header
+    assert "Era [1/m²]" in nf.table(pd.DataFrame({"Era [1/m^2]": [4.0]})).to_html()
+    assert plain("2.57 × 10⁷") in plain(html) and "−0.500" in html
+    assert "nan" not in html.lower() and "–" in html  # a missing value is a dash
+    assert not re.search(r"\d[eE][+-]?\d", html)
+    assert ">4<" not in html and ">9<" not in html  # pandas' row numbers are not a column
+    # a named index is a quantity: it becomes the first column
+    named = pd.DataFrame({"value": [1.0]}, index=pd.Index(["fr"], name="key"))
+    assert ">key<" in nf.table(named).to_html() and ">fr<" in nf.table(named).to_html()
