@@ -103,6 +103,7 @@ def test_formatting():
     assert sc.format_value(0.482, "-") == "0.482"  # a pure number: no unit written
     assert sc.format_value(4.0, "1/m^2") == "4\u00a0units/m²"
     assert sc.format_value(None) == ""
+    assert sc.format_value((3.1349, 12.294), "Hz") == "3.13–12.3\u00a0Hz"  # 3 figures in Hz
     # the same text as the prose formatter gives: one formatter, not two
     assert sc.format_value(47710.0, "N/m") == format_number(47710.0, "N/m", sig=4, trim=True)
     with pytest.raises(ValueError, match="finite"):

@@ -226,6 +226,7 @@ _UNIT_TEXT = {
     "%": "%",
 }
 _SIG = 4  # the scorecard compares printed numbers of up to 4 figures (0.482, 2.25, 47 710)
+_SIG_UNIT = {"Hz": 3}  # frequencies: the claims' tolerance is 0.5 Hz, a fourth figure is noise
 
 
 def _number(x: float) -> str:
@@ -236,7 +237,8 @@ def format_value(value, unit: str = "") -> str:
     """A number or interval as a reader reads it, with its unit when it is a physical one.
 
     A thin layer over :func:`floorlib.format.format_number` and
-    :func:`floorlib.format.format_range` (4 significant figures, trailing zeros dropped): it
+    :func:`floorlib.format.format_range` (4 significant figures, 3 for frequencies, trailing
+    zeros dropped): it
     names the claim's unit (``"1/m^2"`` -> units/m²; ``"-"`` and other pure-number units are
     not written) and shows ``None`` as an empty cell.
 
@@ -263,16 +265,17 @@ def format_value(value, unit: str = "") -> str:
     if value is None:
         return ""
     u = _UNIT_TEXT.get(unit, "")
+    sig = _SIG_UNIT.get(unit, _SIG)
     if isinstance(value, tuple):
         lo, hi = value
         return format_range(
             None if lo is None else float(lo),
             None if hi is None else float(hi),
             u,
-            sig=_SIG,
+            sig=sig,
             trim=True,
         )
-    return format_number(float(value), u, sig=_SIG, trim=True)
+    return format_number(float(value), u, sig=sig, trim=True)
 
 
 def tolerance_text(tolerance: dict, unit: str = "", paper=None) -> str:
