@@ -181,6 +181,9 @@ def test_table_drops_row_numbers_formats_numbers_and_shows_no_nan():
     html = nf.table(frame, units={"k": "N/m"}).to_html()
     assert "k [N/m]" in html  # the unit in the header
     assert "Era [1/m²]" in nf.table(pd.DataFrame({"Era [1/m^2]": [4.0]})).to_html()
+    units = nf.table(pd.DataFrame({"unit": ["N*s/m", "kg/m^2"], "assumed": [True, False]}))
+    assert ">N·s/m<" in units.to_html() and ">kg/m²<" in units.to_html()
+    assert ">yes<" in units.to_html() and ">no<" in units.to_html()  # not True/False
     assert plain("2.57 × 10⁷") in plain(html) and "−0.500" in html
     assert "nan" not in html.lower() and "–" in html  # a missing value is a dash
     assert not re.search(r"\d[eE][+-]?\d", html)

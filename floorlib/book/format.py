@@ -77,7 +77,8 @@ def table(frame, units: dict | None = None, sig: int = 3, na: str = "–", **opt
     :func:`~floorlib.format.format_number` (``sig`` figures, no e-notation), a missing value
     shows as ``na`` (never ``NaN``), and ``units`` adds each column's unit to its header
     (``{"fr": "Hz"}`` -> ``fr [Hz]``); a unit already in brackets in a header is typeset
-    (``Era [1/m^2]`` -> ``Era [1/m²]``).
+    (``Era [1/m^2]`` -> ``Era [1/m²]``), and so is a column named ``unit``; a boolean reads
+    ``yes`` or ``no``.
 
     Parameters
     ----------
@@ -98,6 +99,7 @@ def table(frame, units: dict | None = None, sig: int = 3, na: str = "–", **opt
     """
     import numbers
 
+    import numpy as np
     import pandas as pd  # the book's dependency
 
     df = frame.copy()
@@ -110,9 +112,18 @@ def table(frame, units: dict | None = None, sig: int = 3, na: str = "–", **opt
     df = df.rename(columns=lambda c: _UNIT_IN_HEADER.sub(lambda m: f"[{format_unit(m[1])}]", c))
 
     def cell(value):
-        if isinstance(value, bool | str) or not isinstance(value, numbers.Real):
+        if isinstance(value, bool | np.bool_):
+            return "yes" if value else "no"
+        if isinstance(value, str) or not isinstance(value, numbers.Real):
             return str(value)
         return format_number(value, sig=sig, **options)
 
     styler = df.style.hide(axis="index").format(cell, na_rep=na)
+    unit_columns = [c for c in df.columns if str(c).split(" [")[0].strip() == "unit"]
+    if unit_columns:  # a column of units ("N*s/m") is typeset like a unit after a number
+        styler = styler.format(
+            lambda u: format_unit(u) if isinstance(u, str) else cell(u),
+            subset=unit_columns,
+            na_rep=na,
+        )
     return styler

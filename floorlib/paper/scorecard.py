@@ -845,7 +845,8 @@ def t1_ratio1(preset):
     others = sum(bench.printed_agrees(t.text["ratio"][k], ratios[k]) for k in range(1, 4))
     return Computed(
         float(ratios[0]),
-        detail=f"the printed ratio needs A_1 = {t.ratios[0] * t.amplitudes[1] * 1e3:.2f}·10⁻³ m/s²; "
+        detail=f"the printed ratio needs A_1 = "
+        f"{format_number(t.ratios[0] * t.amplitudes[1], 'm/s^2', sig=3)}; "
         f"{others} of the other 3 printed ratios follow from the printed amplitudes",
     )
 
