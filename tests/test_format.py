@@ -178,7 +178,8 @@ def test_table_drops_row_numbers_formats_numbers_and_shows_no_nan():
     frame = pd.DataFrame(
         {"k": [2.5679e7, math.nan, -0.5], "name": ["a", "b", "c"], "n": [1, 2, 3]}, index=[4, 0, 9]
     )
-    html = nf.table(frame, units={"k": "N/m"}).to_html()
+    # a fixed id: pandas' random one (T_71e5a) could itself look like e-notation
+    html = nf.table(frame, units={"k": "N/m"}).set_uuid("x").to_html()
     assert "k [N/m]" in html  # the unit in the header
     assert "Era [1/m²]" in nf.table(pd.DataFrame({"Era [1/m^2]": [4.0]})).to_html()
     units = nf.table(pd.DataFrame({"unit": ["N*s/m", "kg/m^2"], "assumed": [True, False]}))
