@@ -139,6 +139,26 @@ def test_formatter_for_table_columns():
     assert [plain(f(x)) for x in (19.87, 0.0, 1.2e5)] == ["20 Hz", "0 Hz", "1.2 × 10⁵ Hz"]
 
 
+def test_intervals_write_the_unit_once_and_refuse_nan():
+    from floorlib.format import format_range
+
+    assert plain(format_range(8.0, 22.0, "Hz", sig=2, trim=True)) == "8–22 Hz"
+    assert plain(format_range(15.04, 21.96, "Hz", sig=3)) == "15.0–22.0 Hz"
+    assert plain(format_range(None, 0.0)) == "≤ 0"  # open ends
+    assert plain(format_range(1.0, None, "N/m", sig=1)) == "≥ 1 N/m"
+    # an en dash would run into a power of ten or a minus sign: "to" instead
+    assert plain(format_range(1.2e5, 3.4e5, "N/m", sig=2)) == "1.2 × 10⁵ to 3.4 × 10⁵ N/m"
+    assert plain(format_range(-0.5, 0.5, sig=1)) == "-0.5 to 0.5"
+    assert plain(format_range(0.0, 0.0, "m")) == "0–0 m"
+    assert " " not in format_range(8.0, 22.0, "Hz")  # no line break inside the interval
+    with pytest.raises(ValueError, match=r"low = nan: expected a finite number"):
+        format_range(math.nan, 1.0)
+    with pytest.raises(ValueError, match=r"high = inf"):
+        format_range(1.0, math.inf)
+    with pytest.raises(ValueError, match="at least one end"):
+        format_range(None, None)
+
+
 def test_glue_number_glues_the_text_without_quotes(monkeypatch):
     import myst_nb
     from IPython.core.formatters import PlainTextFormatter
@@ -150,3 +170,25 @@ def test_glue_number_glues_the_text_without_quotes(monkeypatch):
     assert plain(PlainTextFormatter()(glued["k_abs"])) == "2.57 × 10⁷ N/m"
     with pytest.raises(ValueError, match=r"k_abs = nan"):
         nf.glue_number("k_abs", math.nan)
+
+
+def test_table_drops_row_numbers_formats_numbers_and_shows_no_nan():
+    import pandas as pd
+
+    frame = pd.DataFrame(
+        {"k": [2.5679e7, math.nan, -0.5], "name": ["a", "b", "c"], "n": [1, 2, 3]}, index=[4, 0, 9]
+    )
+    # a fixed id: pandas' random one (T_71e5a) could itself look like e-notation
+    html = nf.table(frame, units={"k": "N/m"}).set_uuid("x").to_html()
+    assert "k [N/m]" in html  # the unit in the header
+    assert "Era [1/m²]" in nf.table(pd.DataFrame({"Era [1/m^2]": [4.0]})).to_html()
+    units = nf.table(pd.DataFrame({"unit": ["N*s/m", "kg/m^2"], "assumed": [True, False]}))
+    assert ">N·s/m<" in units.to_html() and ">kg/m²<" in units.to_html()
+    assert ">yes<" in units.to_html() and ">no<" in units.to_html()  # not True/False
+    assert plain("2.57 × 10⁷") in plain(html) and "−0.500" in html
+    assert "nan" not in html.lower() and "–" in html  # a missing value is a dash
+    assert not re.search(r"\d[eE][+-]?\d", html)
+    assert ">4<" not in html and ">9<" not in html  # pandas' row numbers are not a column
+    # a named index is a quantity: it becomes the first column
+    named = pd.DataFrame({"value": [1.0]}, index=pd.Index(["fr"], name="key"))
+    assert ">key<" in nf.table(named).to_html() and ">fr<" in nf.table(named).to_html()
