@@ -175,20 +175,22 @@ def test_glue_number_glues_the_text_without_quotes(monkeypatch):
 def test_table_drops_row_numbers_formats_numbers_and_shows_no_nan():
     import pandas as pd
 
+    from floorlib.book.tables import shown_table
+
     frame = pd.DataFrame(
         {"k": [2.5679e7, math.nan, -0.5], "name": ["a", "b", "c"], "n": [1, 2, 3]}, index=[4, 0, 9]
     )
     # a fixed id: pandas' random one (T_71e5a) could itself look like e-notation
-    html = nf.table(frame, units={"k": "N/m"}).set_uuid("x").to_html()
+    html = shown_table(frame, sig=3, units={"k": "N/m"}).set_uuid("x").to_html()
     assert "k [N/m]" in html  # the unit in the header
-    assert "Era [1/m²]" in nf.table(pd.DataFrame({"Era [1/m^2]": [4.0]})).to_html()
-    units = nf.table(pd.DataFrame({"unit": ["N*s/m", "kg/m^2"], "assumed": [True, False]}))
+    assert "Era [1/m²]" in shown_table(pd.DataFrame({"Era [1/m^2]": [4.0]})).to_html()
+    units = shown_table(pd.DataFrame({"unit": ["N*s/m", "kg/m^2"], "assumed": [True, False]}))
     assert ">N·s/m<" in units.to_html() and ">kg/m²<" in units.to_html()
     assert ">yes<" in units.to_html() and ">no<" in units.to_html()  # not True/False
-    assert plain("2.57 × 10⁷") in plain(html) and "−0.500" in html
+    assert plain("2.57 × 10⁷") in plain(html) and "−0.5" in html
     assert "nan" not in html.lower() and "–" in html  # a missing value is a dash
     assert not re.search(r"\d[eE][+-]?\d", html)
     assert ">4<" not in html and ">9<" not in html  # pandas' row numbers are not a column
     # a named index is a quantity: it becomes the first column
     named = pd.DataFrame({"value": [1.0]}, index=pd.Index(["fr"], name="key"))
-    assert ">key<" in nf.table(named).to_html() and ">fr<" in nf.table(named).to_html()
+    assert ">key<" in shown_table(named).to_html() and ">fr<" in shown_table(named).to_html()

@@ -9,13 +9,15 @@ from __future__ import annotations
 
 import math
 import numbers
+import re
 
-from ..format import format_number
+from ..format import format_number, format_unit
 
 __all__ = ["MISSING", "shown_table", "table_text"]
 
 #: what a table shows where it has no value (never "NaN")
 MISSING = "–"
+_UNIT_IN_HEADER = re.compile(r"\[([^\]]+)\]")
 
 
 def table_text(value, unit: str = "", sig: int = 4, *, trim: bool = True) -> str:
@@ -46,8 +48,8 @@ def table_text(value, unit: str = "", sig: int = 4, *, trim: bool = True) -> str
     """
     if value is None or isinstance(value, str):
         return MISSING if value is None else value
-    if isinstance(value, bool):
-        return str(value)
+    if isinstance(value, bool) or type(value).__name__ == "bool_":
+        return "yes" if value else "no"
     if isinstance(value, numbers.Real) and not math.isfinite(float(value)):
         return MISSING
     try:
@@ -62,8 +64,21 @@ def table_text(value, unit: str = "", sig: int = 4, *, trim: bool = True) -> str
     return format_number(float(value), unit, sig, trim=trim)
 
 
-def shown_table(df, sig: int | dict = 4, *, trim: bool = True, caption: str = ""):
+def shown_table(
+    df,
+    sig: int | dict = 4,
+    *,
+    units: dict | None = None,
+    trim: bool = True,
+    caption: str = "",
+):
     """``df`` as a page shows it: no index column, every number formatted, no NaN.
+
+    pandas' row numbers (an integer index) are dropped; any other index (a named quantity, a
+    status) becomes an ordinary first column. ``units`` adds a unit to a column's header
+    (``{"fr": "Hz"}`` -> ``fr [Hz]``); a unit already in brackets in a header is typeset
+    (``Era [1/m^2]`` -> ``Era [1/m²]``), and so is a column named ``unit``; a boolean reads
+    ``yes`` or ``no``; a missing value shows as :data:`MISSING`.
 
     Parameters
     ----------
@@ -71,6 +86,8 @@ def shown_table(df, sig: int | dict = 4, *, trim: bool = True, caption: str = ""
         The table; its column headers should carry the units (``"f [Hz]"``).
     sig : int or dict
         Significant figures of every float column, or ``{column: sig}`` (others: 4).
+    units : dict, optional
+        Column name -> unit (pint notation, written through :func:`~floorlib.format.format_unit`).
     trim : bool
         Drop trailing zeros of the mantissas.
     caption : str
@@ -88,14 +105,28 @@ def shown_table(df, sig: int | dict = 4, *, trim: bool = True, caption: str = ""
     >>> "2.568" in html and "e+07" not in html and "nan" not in html.lower()
     True
     """
+    import pandas as pd  # the book's dependency
+
+    frame = df.copy()
+    if not (pd.api.types.is_integer_dtype(frame.index) and frame.index.nlevels == 1):
+        frame = frame.reset_index()
+    frame = frame.reset_index(drop=True)
+    if units:
+        frame = frame.rename(columns={c: f"{c} [{format_unit(u)}]" for c, u in units.items()})
+    # a unit already in a header ("Era [1/m^2]") is typeset like every other: [1/m²]
+    frame = frame.rename(
+        columns=lambda c: _UNIT_IN_HEADER.sub(lambda m: f"[{format_unit(m[1])}]", str(c))
+    )
     per_column = sig if isinstance(sig, dict) else {}
     default = 4 if isinstance(sig, dict) else sig
 
     def cell(column):
         digits = per_column.get(column, default)
+        if str(column).split(" [")[0].strip() == "unit":  # a column of units ("N*s/m")
+            return lambda u: format_unit(u) if isinstance(u, str) else table_text(u, sig=digits)
         return lambda value: table_text(value, sig=digits, trim=trim)
 
-    styler = df.style.hide(axis="index").format({c: cell(c) for c in df.columns})
+    styler = frame.style.hide(axis="index").format({c: cell(c) for c in frame.columns})
     styler = styler.set_table_attributes('class="dataframe"')  # the theme's table style
     if caption:
         styler = styler.set_caption(caption)
