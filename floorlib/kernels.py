@@ -38,9 +38,13 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numba as nb
 import numpy as np
-from numba.extending import overload
+from llvmlite import ir
+from numba.core import cgutils, types
+from numba.extending import intrinsic
 
-BLOCK = 256  # frequencies per block: work arrays of 2 (n + 1) x 256 float64 stay in L1/L2 cache
+BLOCK = 256  # frequencies per block (at most): the work rows stay in L1 cache
+WORK_BYTES = 1 << 15  # the all-masses state of a block, 2 (n + 1) rows of float64, fits in this
+STREAM_BYTES = 1 << 23  # outputs at least this large are written with non-temporal stores
 PARALLEL_MIN_WORK = 1 << 16  # below this many design-frequency-mass values run in one thread
 SCAN_CHUNK = 16  # resonance scan frequencies evaluated together (vectorised)
 SHIFT = 280  # rescale by 2^-SHIFT when a value passes 2^SHIFT (and up below 2^-SHIFT)
@@ -77,55 +81,218 @@ def run(kernel, designs: int, work: int, *args) -> None:
         fut.result()
 
 
-@nb.njit(cache=True)
-def _power_factor(wj, power):
-    """``(j w)^power`` as (real, imag)."""
-    if power == 0:
-        return 1.0, 0.0
-    if power == 1:
-        return 0.0, wj
-    return -wj * wj, 0.0
+# --- streaming stores --------------------------------------------------------------------------
 
 
-def _store(out, d, j, col, hr, hi):
-    """``out[d, j, col] = hr + j hi``, or ``|hr + j hi|`` when ``out`` is real (compiled below)."""
+@intrinsic
+def _stream(typingctx, arr, index, value):
+    """``arr[index] = value`` (1-D float64) as a non-temporal store: it bypasses the cache, so
+    writing a large output costs one memory write per line instead of a read and a write."""
+    sig = types.void(arr, index, value)
+
+    def codegen(context, builder, signature, args):
+        a, i, v = args
+        data = context.make_array(signature.args[0])(context, builder, a).data
+        i64 = ir.IntType(64)  # as an integer: x86 has a non-temporal store for those (movnti)
+        ptr = builder.bitcast(builder.gep(data, [i]), i64.as_pointer())
+        store = builder.store(builder.bitcast(v, i64), ptr)
+        one = ir.Constant(ir.IntType(32), 1)
+        store.set_metadata("nontemporal", builder.module.add_metadata([one]))
+        return context.get_dummy_value()
+
+    return sig, codegen
 
 
-@overload(_store, inline="always")
-def _store_by_dtype(out, d, j, col, hr, hi):
-    if isinstance(out.dtype, nb.types.Complex):
+@intrinsic
+def _fence(typingctx):
+    """``sfence``: the streaming stores are visible to every thread before the kernel returns."""
+    sig = types.void()
 
-        def store_complex(out, d, j, col, hr, hi):
-            out[d, j, col] = complex(hr, hi)
+    def codegen(context, builder, signature, args):
+        fnty = ir.FunctionType(ir.VoidType(), [])
+        fn = cgutils.get_or_insert_function(builder.module, fnty, "llvm.x86.sse.sfence")
+        builder.call(fn, [])
+        return context.get_dummy_value()
 
-        return store_complex
-
-    def store_magnitude(out, d, j, col, hr, hi):
-        out[d, j, col] = math.sqrt(hr * hr + hi * hi)
-
-    return store_magnitude
-
-
-def _store_scaled(out, d, j, col, hr, hi, e):
-    """:func:`_store` of ``(hr + j hi) 2^e``; the magnitude without squaring (no overflow)."""
+    return sig, codegen
 
 
-@overload(_store_scaled)
-def _store_scaled_by_dtype(out, d, j, col, hr, hi, e):
-    if isinstance(out.dtype, nb.types.Complex):
+# --- the response -------------------------------------------------------------------------------
 
-        def store_complex(out, d, j, col, hr, hi, e):
-            out[d, j, col] = complex(math.ldexp(hr, e), math.ldexp(hi, e))
 
-        return store_complex
+@nb.njit(cache=True, nogil=True, error_model="numpy")
+def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
+    """Fill ``out[d0:d1]`` with ``(j w)^power Y_i / Y_0`` of designs ``d0:d1``, or its magnitude.
 
-    def store_magnitude(out, d, j, col, hr, hi, e):
-        if e == 0 and abs(hr) < BIG and abs(hi) < BIG:  # as the unscaled path: bit for bit
-            out[d, j, col] = math.sqrt(hr * hr + hi * hi)
-        else:
-            out[d, j, col] = math.ldexp(math.hypot(hr, hi), e)
+    ``m``, ``kinv = 1/k``, ``tau = b/k`` have shape (designs, n); ``w`` (nf,) [rad/s].
+    ``out`` is float64 (designs, nf, columns) whatever is stored, so one compiled version
+    serves every output: ``mode`` 0 every mass, complex (``columns = 2 n``: the complex128
+    output viewed as float64), 1 every mass, magnitude (``n``), 2 the surface, complex (2),
+    3 the surface, magnitude (1). ``stream`` writes with non-temporal stores (large outputs).
+    ``flags[d] = 1`` where a frequency left the safe range: :func:`response_scaled` redoes it.
 
-    return store_magnitude
+    Per design, per block of frequencies, the state of every frequency lives in work rows
+    (one allocation per call, in L1/L2 cache); every loop over the block's frequencies is
+    branch-free and vectorised; the block is written to ``out`` contiguously.
+    """
+    n = m.shape[1]
+    nf = w.shape[0]
+    magnitude = (mode & 1) != 0
+    surface = (mode & 2) != 0
+    cols = out.shape[2]  # 2 n, n, 2 or 1
+    rows = 1 if surface else n + 1
+    blk = BLOCK if surface else max(16, min(BLOCK, WORK_BYTES // (16 * rows)))
+    work = np.empty((2 * rows + 4, blk))
+    Yr, Yi = work[:rows], work[rows : 2 * rows]  # row i + 1: scaled amplitude of mass i
+    Gr, Gi, S, H = work[2 * rows], work[2 * rows + 1], work[2 * rows + 2], work[2 * rows + 3]
+    c0 = 1.0 if power == 0 else 0.0  # (j w)^power = c0 - c2 w^2 + j c1 w, without branches
+    c1 = 1.0 if power == 1 else 0.0
+    c2 = 1.0 if power == 2 else 0.0
+    for d in range(d0, d1):
+        md, kd, td = m[d], kinv[d], tau[d]
+        o = out[d].reshape(nf * cols)
+        mtop = md[n - 1]
+        bad = 0
+        for j0 in range(0, nf, blk):
+            nb_ = min(blk, nf - j0)
+            wb = w[j0 : j0 + nb_]
+            yr0, yi0 = Yr[rows - 1], Yi[rows - 1]
+            for jj in range(nb_):
+                wj = wb[jj]
+                yr0[jj] = 1.0
+                yi0[jj] = 0.0
+                Gr[jj] = wj * wj * mtop
+                Gi[jj] = 0.0
+                S[jj] = 1.0
+            for i in range(n - 1, -1, -1):  # march down, vectorised over the block
+                ki = kd[i]
+                ti = td[i]
+                mb = md[i - 1] if i > 0 else 0.0
+                if surface:  # in place (one array per role: LLVM's overlap checks pass)
+                    for jj in range(nb_):
+                        wj = wb[jj]
+                        zi = wj * ti
+                        yr = yr0[jj]
+                        yi = yi0[jj]
+                        gr = Gr[jj]
+                        gi = Gi[jj]
+                        nyr = yr - zi * yi - ki * gr
+                        nyi = yi + zi * yr - ki * gi
+                        yr0[jj] = nyr
+                        yi0[jj] = nyi
+                        s = wj * wj * mb
+                        Gr[jj] = gr - zi * gi + s * nyr
+                        Gi[jj] = gi + zi * gr + s * nyi
+                        S[jj] *= 1.0 + zi * zi  # |prod zt_i|^2, real
+                    continue
+                yru, yiu, yrd, yid = Yr[i + 1], Yi[i + 1], Yr[i], Yi[i]
+                for jj in range(nb_):
+                    wj = wb[jj]
+                    zi = wj * ti
+                    yr = yru[jj]
+                    yi = yiu[jj]
+                    gr = Gr[jj]
+                    gi = Gi[jj]
+                    nyr = yr - zi * yi - ki * gr
+                    nyi = yi + zi * yr - ki * gi
+                    yrd[jj] = nyr
+                    yid[jj] = nyi
+                    s = wj * wj * mb
+                    Gr[jj] = gr - zi * gi + s * nyr
+                    Gi[jj] = gi + zi * gr + s * nyi
+            yr0, yi0 = Yr[0], Yi[0]
+            for jj in range(nb_):  # the base in range? (False for inf and NaN too)
+                yr = yr0[jj]
+                yi = yi0[jj]
+                q = yr * yr + yi * yi
+                a = abs(yr) + abs(yi) + abs(Gr[jj]) + abs(Gi[jj])
+                bad += not ((a < BIG) & (q > TINY))
+            if surface and magnitude:  # |H|^2 = |(j w)^p|^2 prod(1 + zi^2) / |Yt_base|^2
+                for jj in range(nb_):
+                    wj = wb[jj]
+                    yr = yr0[jj]
+                    yi = yi0[jj]
+                    w2 = wj * wj
+                    h2 = (c0 + c1 * w2 + c2 * (w2 * w2)) * S[jj] / (yr * yr + yi * yi)
+                    H[jj] = math.sqrt(h2)
+                    bad += not ((S[jj] < BIG) & (h2 < BIG))
+                if stream:  # the branch outside the loops: merged stores would lose the hint
+                    for jj in range(nb_):
+                        _stream(o, j0 + jj, H[jj])
+                else:
+                    o[j0 : j0 + nb_] = H[:nb_]
+                continue
+            for jj in range(nb_):  # P = (j w)^power / Yt_base, in place of the base's row
+                wj = wb[jj]
+                yr = yr0[jj]
+                yi = yi0[jj]
+                inv = 1.0 / (yr * yr + yi * yi)
+                cr = c0 - c2 * (wj * wj)
+                ci = c1 * wj
+                yr0[jj] = (cr * yr + ci * yi) * inv
+                yi0[jj] = (ci * yr - cr * yi) * inv
+            for i in range(n):  # P times zt_0 .. zt_i; row i + 1 becomes H_i = P Yt_i
+                ti = td[i]
+                for jj in range(nb_):
+                    zi = wb[jj] * ti
+                    pr = yr0[jj]
+                    pi = yi0[jj]
+                    yr0[jj] = pr - pi * zi
+                    yi0[jj] = pi + pr * zi
+                if not surface:
+                    yrh, yih = Yr[i + 1], Yi[i + 1]
+                    for jj in range(nb_):
+                        pr = yr0[jj]
+                        pi = yi0[jj]
+                        qr = yrh[jj]
+                        qi = yih[jj]
+                        hr = pr * qr - pi * qi
+                        hi = pr * qi + pi * qr
+                        yrh[jj] = hr
+                        yih[jj] = hi
+                    if magnitude:
+                        for jj in range(nb_):
+                            yrh[jj] = math.sqrt(yrh[jj] * yrh[jj] + yih[jj] * yih[jj])
+            for jj in range(nb_):  # the product at the top in range? (False for inf, NaN)
+                bad += not (abs(yr0[jj]) + abs(yi0[jj]) < BIG)
+            # contiguous writes: out[d, j, :] for j in the block (the state is transposed here)
+            if surface:
+                if stream:
+                    for jj in range(nb_):
+                        _stream(o, 2 * (j0 + jj), yr0[jj])
+                        _stream(o, 2 * (j0 + jj) + 1, yi0[jj])
+                else:
+                    for jj in range(nb_):
+                        o[2 * (j0 + jj)] = yr0[jj]
+                        o[2 * (j0 + jj) + 1] = yi0[jj]
+            elif magnitude:
+                if stream:
+                    for jj in range(nb_):
+                        for i in range(n):
+                            _stream(o, n * (j0 + jj) + i, Yr[i + 1, jj])
+                else:
+                    for jj in range(nb_):
+                        for i in range(n):
+                            o[n * (j0 + jj) + i] = Yr[i + 1, jj]
+            elif stream:
+                for jj in range(nb_):
+                    k = 2 * n * (j0 + jj)
+                    for i in range(n):
+                        _stream(o, k + 2 * i, Yr[i + 1, jj])
+                        _stream(o, k + 2 * i + 1, Yi[i + 1, jj])
+            else:
+                for jj in range(nb_):
+                    k = 2 * n * (j0 + jj)
+                    for i in range(n):
+                        o[k + 2 * i] = Yr[i + 1, jj]
+                        o[k + 2 * i + 1] = Yi[i + 1, jj]
+        if bad:  # rare: the caller recomputes this design with response_scaled
+            flags[d] = 1
+    if stream:
+        _fence()
+
+
+# --- the scaled path (any chain length) ----------------------------------------------------------
 
 
 @nb.njit(cache=True)
@@ -139,147 +306,77 @@ def _rescale(e, a, xr, xi, yr, yi):
 
 
 @nb.njit(cache=True)
-def _point_scaled(md, kd, td, wj, power, surface, out, d, j, Wr, Wi, We):
-    """One frequency of one design with exponent tracking (any chain length, any frequency)."""
-    n = md.shape[0]
-    yr, yi = 1.0, 0.0
-    gr, gi = wj * wj * md[n - 1], 0.0
-    e = 0
-    for i in range(n - 1, -1, -1):
-        Wr[i], Wi[i], We[i] = yr, yi, e
-        zi = wj * td[i]
-        ki = kd[i]
-        nyr = yr - zi * yi - ki * gr
-        nyi = yi + zi * yr - ki * gi
-        s = wj * wj * md[i - 1] if i > 0 else 0.0
-        gr, gi = gr - zi * gi + s * nyr, gi + zi * gr + s * nyi
-        yr, yi = nyr, nyi
-        a = max(max(abs(yr), abs(yi)), max(abs(gr), abs(gi)))
-        e, yr, yi, gr, gi = _rescale(e, a, yr, yi, gr, gi)
-    # the base: normalise Yt_{-1} alone so its squared modulus is a normal number
-    a = max(abs(yr), abs(yi))
-    if a > 0.0 and (a > 2.0**200 or a < 2.0**-200):
-        fe = math.frexp(a)[1]
-        yr, yi, e = math.ldexp(yr, -fe), math.ldexp(yi, -fe), e + fe
-    inv = 1.0 / (yr * yr + yi * yi)
-    cr, ci = _power_factor(wj, power)
-    pr = (cr * yr + ci * yi) * inv
-    pi = (ci * yr - cr * yi) * inv
-    ep = -e
-    for i in range(n):
-        zi = wj * td[i]
-        pr, pi = pr - pi * zi, pi + pr * zi
-        a = max(abs(pr), abs(pi))
-        ep, pr, pi, _, _ = _rescale(ep, a, pr, pi, 0.0, 0.0)
-        if not surface:
-            qr, qi = Wr[i], Wi[i]
-            _store_scaled(out, d, j, i, pr * qr - pi * qi, pr * qi + pi * qr, ep + We[i])
-    if surface:
-        _store_scaled(out, d, j, 0, pr, pi, ep)
+def _put_scaled(o, k, hr, hi, e, magnitude):
+    """``o[k:k + 2] = (hr, hi) 2^e``, or ``o[k] = |hr + j hi| 2^e`` (without squaring: no overflow)."""
+    if not magnitude:
+        o[k] = math.ldexp(hr, e)
+        o[k + 1] = math.ldexp(hi, e)
+    elif e == 0 and abs(hr) < BIG and abs(hi) < BIG:  # as the unscaled path
+        o[k] = math.sqrt(hr * hr + hi * hi)
+    else:
+        o[k] = math.ldexp(math.hypot(hr, hi), e)
 
 
-@nb.njit(cache=True, nogil=True)
-def response(m, kinv, tau, w, power, surface, out, flags, d0, d1):
-    """Fill ``out[d0:d1]`` (designs, nf, n or 1) with ``(j w)^power Y_i / Y_0``, or its magnitude.
-
-    ``m``, ``kinv = 1/k``, ``tau = b/k`` have shape (designs, n); ``w`` (nf,) [rad/s]. A complex
-    ``out`` receives the response, a real one its magnitude (one compiled version per dtype).
-    Work arrays are allocated once per call; every write to ``out`` is contiguous.
-    """
-    _response_rows(m, kinv, tau, w, power, surface, out, d0, d1, d0 - d0, flags)  # int64 o0
-
-
-@nb.njit(cache=True, nogil=True)
-def _response_rows(m, kinv, tau, w, power, surface, out, d0, d1, o0, flags):
-    """:func:`response` of designs ``d0:d1`` into rows ``d - o0`` of ``out``; ``flags[d] = 1``
-    where a frequency left the safe range (then :func:`response_scaled` redoes the design)."""
-    n = m.shape[1]
-    nf = w.shape[0]
-    Yr = np.empty((n + 1, BLOCK))  # row i + 1: scaled amplitude of mass i (row 0: the base)
-    Yi = np.empty((n + 1, BLOCK))
-    Gr = np.empty(BLOCK)
-    Gi = np.empty(BLOCK)
-    Pr = np.empty(BLOCK)
-    Pi = np.empty(BLOCK)
-    for d in range(d0, d1):
-        md, kd, td = m[d], kinv[d], tau[d]
-        for j0 in range(0, nf, BLOCK):
-            nb_ = min(BLOCK, nf - j0)
-            for jj in range(nb_):
-                wj = w[j0 + jj]
-                Yr[n, jj] = 1.0
-                Yi[n, jj] = 0.0
-                Gr[jj] = wj * wj * md[n - 1]
-                Gi[jj] = 0.0
-            for i in range(n - 1, -1, -1):  # march down, vectorised over the block
-                ki = kd[i]
-                ti = td[i]
-                mb = md[i - 1] if i > 0 else 0.0
-                for jj in range(nb_):
-                    wj = w[j0 + jj]
-                    zi = wj * ti
-                    yr = Yr[i + 1, jj]
-                    yi = Yi[i + 1, jj]
-                    gr = Gr[jj]
-                    gi = Gi[jj]
-                    nyr = yr - zi * yi - ki * gr
-                    nyi = yi + zi * yr - ki * gi
-                    Yr[i, jj] = nyr
-                    Yi[i, jj] = nyi
-                    s = wj * wj * mb
-                    Gr[jj] = gr - zi * gi + s * nyr
-                    Gi[jj] = gi + zi * gr + s * nyi
-            good = 0
-            for jj in range(nb_):  # P = (j w)^power / Yt_base; the base in range?
-                yr = Yr[0, jj]
-                yi = Yi[0, jj]
-                q = yr * yr + yi * yi
-                a = abs(yr) + abs(yi) + abs(Gr[jj]) + abs(Gi[jj])
-                good += (a < BIG) & (q > TINY)  # False for inf and NaN too
-                inv = 1.0 / q
-                cr, ci = _power_factor(w[j0 + jj], power)
-                Pr[jj] = (cr * yr + ci * yi) * inv
-                Pi[jj] = (ci * yr - cr * yi) * inv
-            for i in range(n):  # P times zt_0 .. zt_i; row i + 1 becomes H_i = P Yt_i
-                ti = td[i]
-                for jj in range(nb_):
-                    zi = w[j0 + jj] * ti
-                    pr = Pr[jj] - Pi[jj] * zi
-                    pi = Pi[jj] + Pr[jj] * zi
-                    Pr[jj] = pr
-                    Pi[jj] = pi
-                    if not surface:
-                        qr = Yr[i + 1, jj]
-                        qi = Yi[i + 1, jj]
-                        Yr[i + 1, jj] = pr * qr - pi * qi
-                        Yi[i + 1, jj] = pr * qi + pi * qr
-                    elif i == n - 1:  # the surface: stored as it is formed (contiguous in j)
-                        _store(out, d - o0, j0 + jj, 0, pr, pi)
-            for jj in range(nb_):  # the product at the top in range? (False for inf, NaN)
-                good += abs(Pr[jj]) + abs(Pi[jj]) < BIG
-            if not surface:  # contiguous writes: out[d, j, :]
-                for jj in range(nb_):
-                    for i in range(n):
-                        _store(out, d - o0, j0 + jj, i, Yr[i + 1, jj], Yi[i + 1, jj])
-            if good < 2 * nb_:  # rare: the caller recomputes this design with response_scaled
-                flags[d] = 1
-
-
-@nb.njit(cache=True, nogil=True)
-def response_scaled(m, kinv, tau, w, power, surface, out, designs):
+@nb.njit(cache=True, nogil=True, error_model="numpy")
+def response_scaled(m, kinv, tau, w, power, mode, out, designs):
     """:func:`response` of the listed ``designs`` with exponent tracking at every frequency.
 
-    A separate kernel, compiled the first time a chain needs it (long chains, extreme
-    frequencies), so the common first use does not pay for it. Equal to :func:`response`
-    bit for bit where no value leaves the safe range.
+    The pair (Y, G) is carried as mantissa times ``2^e``, rescaled by exact powers of two,
+    and ``H`` formed with ``ldexp``: any chain length, any frequency. A separate kernel,
+    compiled the first time a chain needs it (long chains, extreme frequencies), so the
+    common first use does not pay for it. Equal to :func:`response` bit for bit where no
+    value leaves the safe range (complex output).
     """
     n = m.shape[1]
+    nf = w.shape[0]
+    cols = out.shape[2]
+    magnitude = (mode & 1) != 0
+    surface = (mode & 2) != 0
+    step = 1 if magnitude else 2
     Wr = np.empty(n)
     Wi = np.empty(n)
     We = np.empty(n, np.int64)
     for d in designs:
-        for j in range(w.shape[0]):
-            _point_scaled(m[d], kinv[d], tau[d], w[j], power, surface, out, d, j, Wr, Wi, We)
+        md, kd, td = m[d], kinv[d], tau[d]
+        o = out[d].reshape(nf * cols)
+        for j in range(nf):
+            wj = w[j]
+            yr, yi = 1.0, 0.0
+            gr, gi = wj * wj * md[n - 1], 0.0
+            e = 0
+            for i in range(n - 1, -1, -1):
+                Wr[i], Wi[i], We[i] = yr, yi, e
+                zi = wj * td[i]
+                ki = kd[i]
+                nyr = yr - zi * yi - ki * gr
+                nyi = yi + zi * yr - ki * gi
+                s = wj * wj * md[i - 1] if i > 0 else 0.0
+                gr, gi = gr - zi * gi + s * nyr, gi + zi * gr + s * nyi
+                yr, yi = nyr, nyi
+                a = max(max(abs(yr), abs(yi)), max(abs(gr), abs(gi)))
+                e, yr, yi, gr, gi = _rescale(e, a, yr, yi, gr, gi)
+            # the base: normalise Yt_{-1} alone so its squared modulus is a normal number
+            a = max(abs(yr), abs(yi))
+            if a > 0.0 and (a > 2.0**200 or a < 2.0**-200):
+                fe = math.frexp(a)[1]
+                yr, yi, e = math.ldexp(yr, -fe), math.ldexp(yi, -fe), e + fe
+            inv = 1.0 / (yr * yr + yi * yi)
+            cr = (1.0 if power == 0 else 0.0) - (wj * wj if power == 2 else 0.0)
+            ci = wj if power == 1 else 0.0
+            pr = (cr * yr + ci * yi) * inv
+            pi = (ci * yr - cr * yi) * inv
+            ep = -e
+            for i in range(n):
+                zi = wj * td[i]
+                pr, pi = pr - pi * zi, pi + pr * zi
+                a = max(abs(pr), abs(pi))
+                ep, pr, pi, _, _ = _rescale(ep, a, pr, pi, 0.0, 0.0)
+                if not surface:
+                    qr, qi = Wr[i], Wi[i]
+                    hr, hi = pr * qr - pi * qi, pr * qi + pi * qr
+                    _put_scaled(o, j * cols + step * i, hr, hi, ep + We[i], magnitude)
+            if surface:
+                _put_scaled(o, j * cols, pr, pi, ep, magnitude)
 
 
 # --- the first resonance --------------------------------------------------------------------
@@ -387,7 +484,7 @@ def _chunk_gains2(md, kd, td, f1, scan, p, count, work):
         work[6, c] = work[5, c] / (work[1, c] * work[1, c] + work[2, c] * work[2, c])
 
 
-@nb.njit(cache=True, inline="always")
+@nb.njit(cache=True)
 def _safe(g):
     """Whether an unscaled gain is trustworthy (False for 0, inf, NaN and the extremes)."""
     return g > TINY and g < BIG
@@ -492,39 +589,3 @@ def first_peak(m, kinv, tau, scan, tol, fr, peak, f1, d0, d1):
         a, g, safe = _first_peak_design(md, kd, td, f1[d], scan, tol, work)
         fr[d] = a if safe else np.nan  # NaN: the caller redoes the design (numpy engine)
         peak[d] = g
-
-
-# --- summaries over frequency without the full array ----------------------------------------
-
-
-@nb.njit(cache=True, nogil=True)
-def surface_summaries(m, kinv, tau, w, power, c, inband, peak, arg, band, wrms, flags, d0, d1):
-    """Reductions over frequency of the surface gain ``|(j w)^power Y_top / Y_0|``, designs d0:d1.
-
-    Per design: ``peak`` (max over ``w``), ``arg`` (its index), ``band`` (max where ``inband``)
-    and ``wrms = sqrt(sum_j c_j |Y_top/Y_0|_j^2)`` (the displacement ratio, weights ``c``).
-    The gains of one design at a time live in a work row of ``nf`` values (per call).
-    ``flags[d] = 1`` where a value left the safe range: the caller redoes those designs.
-    """
-    nf = w.shape[0]
-    g = np.empty((1, nf, 1))
-    g0 = np.empty((1, nf if power != 0 else 0, 1))
-    surface = nf >= 0  # True, typed as a run-time boolean and int: the kernels compiled for
-    displacement = power * 0  # transmissibility serve here too (a literal would recompile)
-    for d in range(d0, d1):
-        _response_rows(m, kinv, tau, w, power, surface, g, d, d + 1, d, flags)
-        if power != 0:
-            _response_rows(m, kinv, tau, w, displacement, surface, g0, d, d + 1, d, flags)
-        best, jbest, bmax, acc = -1.0, -1, -1.0, 0.0
-        for j in range(nf):
-            x = g[0, j, 0]
-            if x > best:
-                best, jbest = x, j
-            if inband[j] and x > bmax:
-                bmax = x
-            y = g0[0, j, 0] if power != 0 else x
-            acc += c[j] * y * y
-        peak[d] = best
-        arg[d] = jbest
-        band[d] = bmax if bmax >= 0.0 else np.nan
-        wrms[d] = math.sqrt(acc)

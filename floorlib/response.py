@@ -51,6 +51,8 @@ def _flat_chain(floor: Floor):
         np.ascontiguousarray(a, dtype=float).reshape(-1, n)
         for a in (floor.masses, floor.stiffness, floor.damping)
     )
+    if not m.flags.writeable:  # a read-only array would be a second compiled signature
+        m = m.copy()
     return m, 1.0 / k, b / k
 
 
@@ -153,11 +155,19 @@ def transmissibility(
     power = _QUANTITY_POWER[quantity]
     if kern is not None:
         m, kinv, tau = _flat_chain(floor)
-        flags = np.zeros(m.shape[0], np.uint8)
-        args = (m, kinv, tau, w, power, surface, view, flags)
-        kern.run(kern.response, m.shape[0], m.size * w.size, *args)
-        if flags.any():  # long chains, extreme frequencies: those designs again, scaled
-            kern.response_scaled(m, kinv, tau, w, power, surface, view, np.flatnonzero(flags))
+        mode = (2 if surface else 0) + (1 if magnitude else 0)
+        if out.dtype in (np.float64, np.complex128):  # the kernel writes the array itself
+            _compiled(kern, m, kinv, tau, w, power, mode, view.view(np.float64))
+            return out
+        # single precision: computed in double into a small buffer, rounded once, by chunks
+        cols = view.shape[2] * (1 if magnitude else 2)
+        chunk = max(1, _NUMPY_CHUNK // max(f.size * cols, 1))
+        buf = np.empty((min(chunk, m.shape[0]), f.size, cols))
+        for d0 in range(0, m.shape[0], chunk):
+            part = slice(d0, d0 + chunk)
+            b = buf[: m[part].shape[0]]
+            _compiled(kern, m[part], kinv[part], tau[part], w, power, mode, b)
+            view[part] = b if magnitude else b.view(np.complex128)
         return out
     n = floor.n
     m, k, b = (np.reshape(a, (-1, 1, n)) for a in (floor.masses, floor.stiffness, floor.damping))
@@ -170,6 +180,17 @@ def transmissibility(
             H *= ((1j * w) ** power)[:, None]
         view[part] = np.abs(H) if magnitude else H
     return out
+
+
+def _compiled(kern, m, kinv, tau, w, power, mode, dest):
+    """Run the compiled response into ``dest`` (float64, designs x nf x columns), threads over
+    designs; designs flagged out of the unscaled range are redone by the scaled kernel."""
+    flags = np.zeros(m.shape[0], np.uint8)
+    stream = dest.nbytes >= kern.STREAM_BYTES  # large: non-temporal stores (no cache pollution)
+    args = (m, kinv, tau, w, power, mode, dest, flags, stream)
+    kern.run(kern.response, m.shape[0], m.size * w.size, *args)
+    if flags.any():  # long chains, extreme frequencies: those designs again, scaled
+        kern.response_scaled(m, kinv, tau, w, power, mode, dest, np.flatnonzero(flags))
 
 
 def _check_out(out, shape, magnitude):

@@ -2,8 +2,10 @@
 
 A sweep over many designs rarely needs every design's gain at every frequency: it needs the
 peak, the largest gain in a band, and the ISO 2631-1 weighted r.m.s. acceleration.
-:func:`surface_summaries` computes them per design inside the compiled kernel (numba engine;
-one design's gains at a time per thread) or over chunks of designs (numpy engine), so the
+:func:`surface_summaries` computes them over chunks of designs: the numba engine runs the
+compiled surface-gain kernel of :func:`~floorlib.response.transmissibility` (no second
+kernel to compile) into one small reused buffer and reduces it, the numpy engine evaluates
+the link ratios chunk by chunk, so the
 memory is proportional to the designs, not to designs x frequencies (10⁶ designs x 2000
 frequencies would be 119 GiB of complex output).
 """
@@ -19,12 +21,14 @@ from .floor import Floor
 from .response import (
     _QUANTITY_POWER,
     _check_frequencies,
+    _compiled,
     _flat_chain,
     _kernels,
     transmissibility,
 )
 
 _NUMPY_CHUNK = 1 << 18  # design-frequency points per numpy chunk
+_KERNEL_CHUNK = 1 << 16  # design-frequency points per buffer of the compiled path (512 KiB)
 
 
 @dataclass(frozen=True)
@@ -111,32 +115,25 @@ def surface_summaries(
     if f.size == 0:
         raise ValueError("f: expected at least one frequency")
     if kern is not None:
+        # the compiled response (the same kernel as transmissibility's surface gain) into a
+        # small reused buffer, chunks of designs at a time; the reductions in numpy
         m, kinv, tau = _flat_chain(floor)
         w = 2 * np.pi * f
-        flags = np.zeros(nd, np.uint8)
-        args = (m, kinv, tau, w, power, c, inband, peak, arg, band_max, wrms, flags)
-        kern.run(kern.surface_summaries, nd, m.size * f.size, *args)
-        redo = np.flatnonzero(flags)  # values out of the kernel's safe range: the scaled path
-        if redo.size:
-            sub = Floor(
-                *(
-                    np.reshape(a, (-1, floor.n))[redo]
-                    for a in (floor.masses, floor.stiffness, floor.damping)
-                ),
-                floor.mass_names,
-                floor.link_names,
-            )
-            s = surface_summaries(
-                sub,
-                f,
-                quantity,
-                band=band,
-                base_rms=base_rms,
-                weighting_name=weighting_name,
-                engine="numpy",
-            )
-            peak[redo], band_max[redo], wrms[redo] = s.peak, s.band_max, s.weighted_rms
-            arg[redo] = np.argmax(f[None, :] == s.peak_frequency[:, None], axis=1)
+        wp = w**power  # |(j w)^power|
+        chunk = max(1, _KERNEL_CHUNK // f.size)
+        buf = np.empty((min(chunk, nd), f.size, 1))
+        any_band = bool(inband.any())
+        for d0 in range(0, nd, chunk):
+            part = slice(d0, d0 + chunk)
+            g0 = buf[: m[part].shape[0]]
+            _compiled(kern, m[part], kinv[part], tau[part], w, 0, 3, g0)
+            g0 = g0[..., 0]  # |Y_top / Y_0| (designs, nf)
+            g = g0 * wp if power else g0
+            arg[part] = np.argmax(g, axis=-1)
+            peak[part] = np.take_along_axis(g, arg[part, None], axis=-1)[:, 0]
+            band_max[part] = np.max(g[:, inband], axis=-1) if any_band else np.nan
+            np.square(g0, out=g0)
+            wrms[part] = np.sqrt(g0 @ c)
     else:
         flat = Floor(
             *(np.reshape(a, (-1, floor.n)) for a in (floor.masses, floor.stiffness, floor.damping)),
