@@ -44,7 +44,6 @@ from numba.extending import intrinsic
 
 BLOCK = 256  # frequencies per block (at most): the work rows stay in L1 cache
 WORK_BYTES = 1 << 15  # the all-masses state of a block, 2 (n + 1) rows of float64, fits in this
-STREAM_BYTES = 1 << 23  # outputs at least this large are written with non-temporal stores
 PARALLEL_MIN_WORK = 1 << 16  # below this many design-frequency-mass values run in one thread
 SCAN_CHUNK = 16  # resonance scan frequencies evaluated together (vectorised)
 SHIFT = 280  # rescale by 2^-SHIFT when a value passes 2^SHIFT (and up below 2^-SHIFT)
@@ -121,14 +120,14 @@ def _fence(typingctx):
 
 
 @nb.njit(cache=True, nogil=True, error_model="numpy")
-def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
+def response(m, kinv, tau, w, power, mode, out, flags, d0, d1):
     """Fill ``out[d0:d1]`` with ``(j w)^power Y_i / Y_0`` of designs ``d0:d1``, or its magnitude.
 
     ``m``, ``kinv = 1/k``, ``tau = b/k`` have shape (designs, n); ``w`` (nf,) [rad/s].
     ``out`` is float64 (designs, nf, columns) whatever is stored, so one compiled version
     serves every output: ``mode`` 0 every mass, complex (``columns = 2 n``: the complex128
     output viewed as float64), 1 every mass, magnitude (``n``), 2 the surface, complex (2),
-    3 the surface, magnitude (1). ``stream`` writes with non-temporal stores (large outputs).
+    3 the surface, magnitude (1).
     ``flags[d] = 1`` where a frequency left the safe range: :func:`response_scaled` redoes it.
 
     Per design, per block of frequencies, the state of every frequency lives in work rows
@@ -216,11 +215,8 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
                     h2 = (c0 + c1 * w2 + c2 * (w2 * w2)) * S[jj] / (yr * yr + yi * yi)
                     H[jj] = math.sqrt(h2)
                     bad += not ((S[jj] < BIG) & (h2 < BIG))
-                if stream:  # the branch outside the loops: merged stores would lose the hint
-                    for jj in range(nb_):
-                        _stream(o, j0 + jj, H[jj])
-                else:
-                    o[j0 : j0 + nb_] = H[:nb_]
+                for jj in range(nb_):
+                    _stream(o, j0 + jj, H[jj])
                 continue
             for jj in range(nb_):  # P = (j w)^power / Yt_base, in place of the base's row
                 wj = wb[jj]
@@ -257,39 +253,22 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
                 bad += not (abs(yr0[jj]) + abs(yi0[jj]) < BIG)
             # contiguous writes: out[d, j, :] for j in the block (the state is transposed here)
             if surface:
-                if stream:
-                    for jj in range(nb_):
-                        _stream(o, 2 * (j0 + jj), yr0[jj])
-                        _stream(o, 2 * (j0 + jj) + 1, yi0[jj])
-                else:
-                    for jj in range(nb_):
-                        o[2 * (j0 + jj)] = yr0[jj]
-                        o[2 * (j0 + jj) + 1] = yi0[jj]
+                for jj in range(nb_):
+                    _stream(o, 2 * (j0 + jj), yr0[jj])
+                    _stream(o, 2 * (j0 + jj) + 1, yi0[jj])
             elif magnitude:
-                if stream:
-                    for jj in range(nb_):
-                        for i in range(n):
-                            _stream(o, n * (j0 + jj) + i, Yr[i + 1, jj])
-                else:
-                    for jj in range(nb_):
-                        for i in range(n):
-                            o[n * (j0 + jj) + i] = Yr[i + 1, jj]
-            elif stream:
+                for jj in range(nb_):
+                    for i in range(n):
+                        _stream(o, n * (j0 + jj) + i, Yr[i + 1, jj])
+            else:
                 for jj in range(nb_):
                     k = 2 * n * (j0 + jj)
                     for i in range(n):
                         _stream(o, k + 2 * i, Yr[i + 1, jj])
                         _stream(o, k + 2 * i + 1, Yi[i + 1, jj])
-            else:
-                for jj in range(nb_):
-                    k = 2 * n * (j0 + jj)
-                    for i in range(n):
-                        o[k + 2 * i] = Yr[i + 1, jj]
-                        o[k + 2 * i + 1] = Yi[i + 1, jj]
         if bad:  # rare: the caller recomputes this design with response_scaled
             flags[d] = 1
-    if stream:
-        _fence()
+    _fence()
 
 
 # --- the scaled path (any chain length) ----------------------------------------------------------

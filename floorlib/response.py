@@ -186,8 +186,7 @@ def _compiled(kern, m, kinv, tau, w, power, mode, dest):
     """Run the compiled response into ``dest`` (float64, designs x nf x columns), threads over
     designs; designs flagged out of the unscaled range are redone by the scaled kernel."""
     flags = np.zeros(m.shape[0], np.uint8)
-    stream = dest.nbytes >= kern.STREAM_BYTES  # large: non-temporal stores (no cache pollution)
-    args = (m, kinv, tau, w, power, mode, dest, flags, stream)
+    args = (m, kinv, tau, w, power, mode, dest, flags)
     kern.run(kern.response, m.shape[0], m.size * w.size, *args)
     if flags.any():  # long chains, extreme frequencies: those designs again, scaled
         kern.response_scaled(m, kinv, tau, w, power, mode, dest, np.flatnonzero(flags))

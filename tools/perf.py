@@ -237,7 +237,9 @@ def compile_times() -> dict:
 
     The first use of every kernel the book uses: the complex response, the surface magnitude,
     the resonance and the summaries. Wall and CPU seconds of this process (the machine is
-    shared: CPU says what the work cost, wall what it took).
+    shared: CPU says what the work cost, wall what it took). The example floor is built
+    before the clock of the first kernel starts (``import`` includes it): building it
+    (pint, YAML) is no kernel's cost.
     """
     import tempfile
 
@@ -246,7 +248,8 @@ def compile_times() -> dict:
         "def clock(): return time.perf_counter(), time.process_time()\n"
         "t0 = clock(); import numpy as np, floorlib as fl; from floorlib import kernels\n"
         "from floorlib.summaries import surface_summaries\n"
-        "t1 = clock(); floor = fl.paper_floor(variant=2)\n"
+        "floor = fl.paper_floor(variant=2)  # pint + YAML: not a kernel's cost\n"
+        "t1 = clock()\n"
         "fl.transmissibility(floor, [1.0]); t2 = clock()\n"
         "fl.transmissibility(floor, [1.0], output='surface', magnitude=True); t3 = clock()\n"
         "fl.resonance(floor); t4 = clock()\n"
