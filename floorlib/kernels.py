@@ -1,4 +1,4 @@
-"""Compiled kernels (numba) for the chain response, its summaries and the first resonance.
+"""Compiled kernels (numba) for the chain response and the first resonance.
 
 The recursion is the one of :mod:`floorlib.response`, written without divisions. For a unit
 motion of the top mass, march down the chain carrying the mass's amplitude ``Y`` and the force
@@ -13,21 +13,33 @@ link (it cancels) turns this into products and sums only::
 
 The scaled amplitude of mass i carries the factors of the links above it, so
 ``Y_i / Y_0 = Yt_i * prod(zt_0 .. zt_i) / Yt_{-1}``: one complex reciprocal per frequency, the
-rest multiply-adds that the compiler vectorises over a block of frequencies.
+rest multiply-adds that the compiler vectorises over a block of frequencies. The floor
+surface's magnitude needs no complex product at all:
+``|H|^2 = |(j w)^p|^2 prod(1 + (w b_i / k_i)^2) / |Yt_{-1}|^2`` (real products, one square root).
+
+**At the machine's limit.** :func:`response` is one compiled version for every output (complex
+or magnitude, every mass or the surface, any quantity): it writes float64 (a complex output
+through its float64 view) and takes the mode as a number. Per block of frequencies, each role
+of the state (real and imaginary ``Yt`` of each mass, ``G``, ...) is one row, so every loop over
+the block's frequencies is branch-free and LLVM's overlap checks let it vectorise; divisions
+follow numpy's error model (no zero-division branch in the loop). The block is written to the
+output contiguously with non-temporal stores (``movnti``): a large output costs one memory write
+per cache line, not a read for ownership and a write, which is how ``np.copyto`` writes.
 
 **Any chain length.** For long chains or high frequencies ``Yt`` grows like the product of the
 links' ``w^2 m / k`` and overflows double precision (n = 100 at 1 kHz: 10³⁰⁰), although the answer
 ``|H|`` (down to 10⁻³⁰⁰) is representable. Every block checks the pair at the base and the
 product at the top (an overflow anywhere shows there as inf or NaN); a design with a frequency
 that leaves ``[2^-SHIFT, 2^SHIFT]`` is flagged and recomputed by :func:`response_scaled`
-(``_point_scaled``), which carries the pair as mantissa times ``2^e``, rescaling by exact
-powers of two, and forms ``H`` with ``ldexp``. That kernel compiles only when first needed; where
-nothing rescales it is bitwise equal to the unscaled recursion.
+which carries the pair as mantissa times ``2^e``, rescaling by exact powers of two, and forms
+``H`` with ``ldexp``. That kernel compiles only when first needed; where nothing rescales it is
+bitwise equal to the unscaled recursion (complex output).
 
 **Threads.** The kernels are serial, compiled with ``nogil=True`` and ``cache=True``, and take a
 range of designs ``d0:d1``; :func:`run` splits the designs over threads (one call, so one set
-of work arrays, per thread). One compiled kernel serves the serial and the parallel case, which
-keeps the first use of a fresh process (compile) short.
+of work arrays, per thread). One compiled kernel serves the serial and the parallel case and
+every output mode, which keeps the first use of a fresh process (compile) short; the summaries
+of :mod:`floorlib.summaries` call the same kernel.
 """
 
 from __future__ import annotations
