@@ -115,6 +115,26 @@ def _stream(typingctx, arr, index, value):
 
 
 @intrinsic
+def _stream2(typingctx, arr, index, re, im):
+    """``arr[index:index + 2] = re, im`` as one non-temporal 16-byte store (``movntpd``); the
+    address must be 16-byte aligned."""
+    sig = types.void(arr, index, re, im)
+
+    def codegen(context, builder, signature, args):
+        a, i, x, y = args
+        data = context.make_array(signature.args[0])(context, builder, a).data
+        vt = ir.VectorType(ir.DoubleType(), 2)
+        v = builder.insert_element(ir.Constant(vt, None), x, ir.Constant(ir.IntType(32), 0))
+        v = builder.insert_element(v, y, ir.Constant(ir.IntType(32), 1))
+        store = builder.store(v, builder.bitcast(builder.gep(data, [i]), vt.as_pointer()), 16)
+        one = ir.Constant(ir.IntType(32), 1)
+        store.set_metadata("nontemporal", builder.module.add_metadata([one]))
+        return context.get_dummy_value()
+
+    return sig, codegen
+
+
+@intrinsic
 def _fence(typingctx):
     """``sfence``: the streaming stores are visible to every thread before the kernel returns."""
     sig = types.void()
@@ -139,7 +159,8 @@ def response(m, kinv, tau, w, power, mode, out, flags, d0, d1):
     ``out`` is float64 (designs, nf, columns) whatever is stored, so one compiled version
     serves every output: ``mode`` 0 every mass, complex (``columns = 2 n``: the complex128
     output viewed as float64), 1 every mass, magnitude (``n``), 2 the surface, complex (2),
-    3 the surface, magnitude (1).
+    3 the surface, magnitude (1). A complex ``out`` must be 16-byte aligned (as numpy
+    allocates it): each complex value is one aligned non-temporal 16-byte store.
     ``flags[d] = 1`` where a frequency left the safe range: :func:`response_scaled` redoes it.
 
     Per design, per block of frequencies, the state of every frequency lives in work rows
@@ -264,10 +285,9 @@ def response(m, kinv, tau, w, power, mode, out, flags, d0, d1):
             for jj in range(nb_):  # the product at the top in range? (False for inf, NaN)
                 bad += not (abs(yr0[jj]) + abs(yi0[jj]) < BIG)
             # contiguous writes: out[d, j, :] for j in the block (the state is transposed here)
-            if surface:
+            if surface:  # complex: one aligned 16-byte store per value
                 for jj in range(nb_):
-                    _stream(o, 2 * (j0 + jj), yr0[jj])
-                    _stream(o, 2 * (j0 + jj) + 1, yi0[jj])
+                    _stream2(o, 2 * (j0 + jj), yr0[jj], yi0[jj])
             elif magnitude:
                 for jj in range(nb_):
                     for i in range(n):
@@ -276,8 +296,7 @@ def response(m, kinv, tau, w, power, mode, out, flags, d0, d1):
                 for jj in range(nb_):
                     k = 2 * n * (j0 + jj)
                     for i in range(n):
-                        _stream(o, k + 2 * i, Yr[i + 1, jj])
-                        _stream(o, k + 2 * i + 1, Yi[i + 1, jj])
+                        _stream2(o, k + 2 * i, Yr[i + 1, jj], Yi[i + 1, jj])
         if bad:  # rare: the caller recomputes this design with response_scaled
             flags[d] = 1
     _fence()

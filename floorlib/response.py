@@ -151,15 +151,18 @@ def transmissibility(
     surface = output == "surface"
     shape = floor.shape + ((f.size,) if surface else (f.size, floor.n))
     out = _check_out(out, shape, magnitude)
+    aligned = out.ctypes.data % 16 == 0  # the kernel's complex stores are aligned 16-byte ones
     view = out.reshape(int(np.prod(floor.shape)), f.size, 1 if surface else floor.n)  # C order
     power = _QUANTITY_POWER[quantity]
     if kern is not None:
         m, kinv, tau = _flat_chain(floor)
         mode = (2 if surface else 0) + (1 if magnitude else 0)
-        if out.dtype in (np.float64, np.complex128):  # the kernel writes the array itself
+        direct = out.dtype == np.float64 or (out.dtype == np.complex128 and aligned)
+        if direct:  # the kernel writes the array itself
             _compiled(kern, m, kinv, tau, w, power, mode, view.view(np.float64))
             return out
-        # single precision: computed in double into a small buffer, rounded once, by chunks
+        # single precision (or an unaligned complex128 out): computed in double into a small
+        # buffer, rounded once, by chunks
         cols = view.shape[2] * (1 if magnitude else 2)
         chunk = max(1, _NUMPY_CHUNK // max(f.size * cols, 1))
         buf = np.empty((min(chunk, m.shape[0]), f.size, cols))

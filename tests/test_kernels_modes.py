@@ -184,3 +184,18 @@ def test_one_compiled_signature_serves_every_output():
 
     surface_summaries(floor, f, "acceleration")
     assert len(kernels.response.signatures) == 1
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+def test_unaligned_complex_out_is_filled_through_a_buffer(engine):
+    # the compiled kernel writes complex values as aligned 16-byte stores; an out= array 8 bytes
+    # off that alignment (legal for numpy) goes through the buffered path and gets the same
+    # values, bit for bit
+    floor = fl.paper_floor(variant=2, Era=np.linspace(4, 20, 7), mp=250.0)
+    f = np.linspace(1.0, 100.0, 333)
+    want = fl.transmissibility(floor, f, engine=engine)
+    raw = np.empty(2 * want.size + 1)
+    out = raw[1:].view(np.complex128).reshape(want.shape)
+    assert out.ctypes.data % 16 == 8
+    assert fl.transmissibility(floor, f, out=out, engine=engine) is out
+    np.testing.assert_array_equal(out, want)
