@@ -152,15 +152,17 @@ def _fence(typingctx):
 
 
 @nb.njit(cache=True, nogil=True, error_model="numpy")
-def response(m, kinv, tau, w, power, mode, out, flags, d0, d1):
+def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
     """Fill ``out[d0:d1]`` with ``(j w)^power Y_i / Y_0`` of designs ``d0:d1``, or its magnitude.
 
     ``m``, ``kinv = 1/k``, ``tau = b/k`` have shape (designs, n); ``w`` (nf,) [rad/s].
     ``out`` is float64 (designs, nf, columns) whatever is stored, so one compiled version
     serves every output: ``mode`` 0 every mass, complex (``columns = 2 n``: the complex128
     output viewed as float64), 1 every mass, magnitude (``n``), 2 the surface, complex (2),
-    3 the surface, magnitude (1). A complex ``out`` must be 16-byte aligned (as numpy
-    allocates it): each complex value is one aligned non-temporal 16-byte store.
+    3 the surface, magnitude (1). ``stream``: non-temporal stores, for a large ``out`` the
+    caller reuses (then a complex ``out`` must be 16-byte aligned, as numpy allocates it:
+    one aligned 16-byte store per value); else through the cache (a fresh output's pages
+    were just zeroed there by the page faults).
     ``flags[d] = 1`` where a frequency left the safe range: :func:`response_scaled` redoes it.
 
     Per design, per block of frequencies, the state of every frequency lives in work rows
@@ -248,8 +250,12 @@ def response(m, kinv, tau, w, power, mode, out, flags, d0, d1):
                     h2 = (c0 + c1 * w2 + c2 * (w2 * w2)) * S[jj] / (yr * yr + yi * yi)
                     H[jj] = math.sqrt(h2)
                     bad += not ((S[jj] < BIG) & (h2 < BIG))
-                for jj in range(nb_):
-                    _stream(o, j0 + jj, H[jj])
+                if stream:
+                    for jj in range(nb_):
+                        _stream(o, j0 + jj, H[jj])
+                else:
+                    for jj in range(nb_):
+                        o[j0 + jj] = H[jj]
                 continue
             for jj in range(nb_):  # P = (j w)^power / Yt_base, in place of the base's row
                 wj = wb[jj]
@@ -285,7 +291,20 @@ def response(m, kinv, tau, w, power, mode, out, flags, d0, d1):
             for jj in range(nb_):  # the product at the top in range? (False for inf, NaN)
                 bad += not (abs(yr0[jj]) + abs(yi0[jj]) < BIG)
             # contiguous writes: out[d, j, :] for j in the block (the state is transposed here)
-            if surface:  # complex: one aligned 16-byte store per value
+            if not stream:  # through the cache (a fresh output: its pages were just zeroed there)
+                for jj in range(nb_):
+                    k = cols * (j0 + jj)
+                    if surface:
+                        o[k] = yr0[jj]
+                        o[k + 1] = yi0[jj]
+                    elif magnitude:
+                        for i in range(n):
+                            o[k + i] = Yr[i + 1, jj]
+                    else:
+                        for i in range(n):
+                            o[k + 2 * i] = Yr[i + 1, jj]
+                            o[k + 2 * i + 1] = Yi[i + 1, jj]
+            elif surface:  # complex: one aligned 16-byte store per value
                 for jj in range(nb_):
                     _stream2(o, 2 * (j0 + jj), yr0[jj], yi0[jj])
             elif magnitude:
@@ -299,7 +318,8 @@ def response(m, kinv, tau, w, power, mode, out, flags, d0, d1):
                         _stream2(o, k + 2 * i, Yr[i + 1, jj], Yi[i + 1, jj])
         if bad:  # rare: the caller recomputes this design with response_scaled
             flags[d] = 1
-    _fence()
+    if stream:
+        _fence()
 
 
 # --- the scaled path (any chain length) ----------------------------------------------------------

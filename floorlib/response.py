@@ -27,6 +27,7 @@ from .validation import finite_array
 _QUANTITY_POWER = {"displacement": 0, "velocity": 1, "acceleration": 2}
 _ENGINES = ("auto", "numba", "numpy")
 _NUMPY_CHUNK = 1 << 16  # design-frequency points per numpy chunk (1 MB per complex temporary)
+_STREAM_BYTES = 1 << 23  # a reused out= at least this large is written around the cache
 
 
 def _kernels(engine: str):
@@ -150,6 +151,7 @@ def transmissibility(
     w = 2 * np.pi * f
     surface = output == "surface"
     shape = floor.shape + ((f.size,) if surface else (f.size, floor.n))
+    given = out is not None
     out = _check_out(out, shape, magnitude)
     aligned = out.ctypes.data % 16 == 0  # the kernel's complex stores are aligned 16-byte ones
     view = out.reshape(int(np.prod(floor.shape)), f.size, 1 if surface else floor.n)  # C order
@@ -159,7 +161,8 @@ def transmissibility(
         mode = (2 if surface else 0) + (1 if magnitude else 0)
         direct = out.dtype == np.float64 or (out.dtype == np.complex128 and aligned)
         if direct:  # the kernel writes the array itself
-            _compiled(kern, m, kinv, tau, w, power, mode, view.view(np.float64))
+            stream = given and out.nbytes >= _STREAM_BYTES
+            _compiled(kern, m, kinv, tau, w, power, mode, view.view(np.float64), stream)
             return out
         # single precision (or an unaligned complex128 out): computed in double into a small
         # buffer, rounded once, by chunks
@@ -185,11 +188,12 @@ def transmissibility(
     return out
 
 
-def _compiled(kern, m, kinv, tau, w, power, mode, dest):
+def _compiled(kern, m, kinv, tau, w, power, mode, dest, stream=False):
     """Run the compiled response into ``dest`` (float64, designs x nf x columns), threads over
-    designs; designs flagged out of the unscaled range are redone by the scaled kernel."""
+    designs; designs flagged out of the unscaled range are redone by the scaled kernel.
+    ``stream``: non-temporal stores (a large array the caller reuses: not in the cache)."""
     flags = np.zeros(m.shape[0], np.uint8)
-    args = (m, kinv, tau, w, power, mode, dest, flags)
+    args = (m, kinv, tau, w, power, mode, dest, flags, bool(stream))
     kern.run(kern.response, m.shape[0], m.size * w.size, *args)
     if flags.any():  # long chains, extreme frequencies: those designs again, scaled
         kern.response_scaled(m, kinv, tau, w, power, mode, dest, np.flatnonzero(flags))

@@ -76,7 +76,9 @@ def test_frequency_block_boundaries(nf):
 
 
 @needs_numba
-def test_parallel_and_serial_kernels_agree_exactly():
+@pytest.mark.parametrize("stream", [False, True])
+def test_parallel_and_serial_kernels_agree_exactly(stream):
+    # threads over designs, and non-temporal stores, change nothing in the values
     floor = random_paper_grid(2, (300,), seed=1)
     f = random_frequencies(600, seed=2)
     m, kinv, tau = fl.response._flat_chain(floor)
@@ -85,9 +87,9 @@ def test_parallel_and_serial_kernels_agree_exactly():
     b = np.empty_like(a)
     assert m.size * w.size >= kernels.PARALLEL_MIN_WORK
     flags = np.zeros(300, np.uint8)
-    args = (m, kinv, tau, w, 0, 0, a.view(np.float64), flags)
+    args = (m, kinv, tau, w, 0, 0, a.view(np.float64), flags, stream)
     kernels.run(kernels.response, 300, m.size * w.size, *args)
-    kernels.response(m, kinv, tau, w, 0, 0, b.view(np.float64), flags, 0, 300)  # one call
+    kernels.response(m, kinv, tau, w, 0, 0, b.view(np.float64), flags, False, 0, 300)
     assert not flags.any()
     np.testing.assert_array_equal(a, b)
     np.testing.assert_allclose(a, fl.transmissibility_dense(floor, f), rtol=1e-10, atol=0)

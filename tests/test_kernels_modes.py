@@ -187,11 +187,12 @@ def test_one_compiled_signature_serves_every_output():
 
 
 @pytest.mark.parametrize("engine", ENGINES)
-def test_unaligned_complex_out_is_filled_through_a_buffer(engine):
+@pytest.mark.parametrize("designs", [7, 700])  # 700 x 333 x 4 x 16 B: above STREAM_BYTES
+def test_unaligned_complex_out_is_filled_through_a_buffer(engine, designs):
     # the compiled kernel writes complex values as aligned 16-byte stores; an out= array 8 bytes
     # off that alignment (legal for numpy) goes through the buffered path and gets the same
     # values, bit for bit
-    floor = fl.paper_floor(variant=2, Era=np.linspace(4, 20, 7), mp=250.0)
+    floor = fl.paper_floor(variant=2, Era=np.linspace(4, 20, designs), mp=250.0)
     f = np.linspace(1.0, 100.0, 333)
     want = fl.transmissibility(floor, f, engine=engine)
     raw = np.empty(2 * want.size + 1)
@@ -199,3 +200,6 @@ def test_unaligned_complex_out_is_filled_through_a_buffer(engine):
     assert out.ctypes.data % 16 == 8
     assert fl.transmissibility(floor, f, out=out, engine=engine) is out
     np.testing.assert_array_equal(out, want)
+    aligned = np.empty(want.shape, complex)  # and an aligned reused out= (streamed when large)
+    fl.transmissibility(floor, f, out=aligned, engine=engine)
+    np.testing.assert_array_equal(aligned, want)
