@@ -23,8 +23,10 @@ through its float64 view) and takes the mode as a number. Per block of frequenci
 of the state (real and imaginary ``Yt`` of each mass, ``G``, ...) is one row, so every loop over
 the block's frequencies is branch-free and LLVM's overlap checks let it vectorise; divisions
 follow numpy's error model (no zero-division branch in the loop). The block is written to the
-output contiguously with non-temporal stores (``movnti``): a large output costs one memory write
-per cache line, not a read for ownership and a write, which is how ``np.copyto`` writes.
+output contiguously. Into a large reused ``out=`` with non-temporal stores (``movntpd`` per
+complex value, ``movnti`` per real one): one memory write per cache line, not a read for
+ownership and a write, as ``np.copyto`` writes. A fresh output is written through the cache:
+its page faults have just zeroed those lines there (non-temporal stores measured slower).
 
 **Any chain length.** For long chains or high frequencies ``Yt`` grows like the product of the
 links' ``w^2 m / k`` and overflows double precision (n = 100 at 1 kHz: 10³⁰⁰), although the answer
