@@ -27,6 +27,7 @@ from .validation import finite_array
 _QUANTITY_POWER = {"displacement": 0, "velocity": 1, "acceleration": 2}
 _ENGINES = ("auto", "numba", "numpy")
 _NUMPY_CHUNK = 1 << 16  # design-frequency points per numpy chunk (1 MB per complex temporary)
+_STREAM_BYTES = 1 << 23  # a reused out= at least this large is written around the cache
 
 
 def _kernels(engine: str):
@@ -51,6 +52,8 @@ def _flat_chain(floor: Floor):
         np.ascontiguousarray(a, dtype=float).reshape(-1, n)
         for a in (floor.masses, floor.stiffness, floor.damping)
     )
+    if not m.flags.writeable:  # a read-only array would be a second compiled signature
+        m = m.copy()
     return m, 1.0 / k, b / k
 
 
@@ -148,16 +151,29 @@ def transmissibility(
     w = 2 * np.pi * f
     surface = output == "surface"
     shape = floor.shape + ((f.size,) if surface else (f.size, floor.n))
+    given = out is not None
     out = _check_out(out, shape, magnitude)
+    aligned = out.ctypes.data % 16 == 0  # the kernel's complex stores are aligned 16-byte ones
     view = out.reshape(int(np.prod(floor.shape)), f.size, 1 if surface else floor.n)  # C order
     power = _QUANTITY_POWER[quantity]
     if kern is not None:
         m, kinv, tau = _flat_chain(floor)
-        flags = np.zeros(m.shape[0], np.uint8)
-        args = (m, kinv, tau, w, power, surface, view, flags)
-        kern.run(kern.response, m.shape[0], m.size * w.size, *args)
-        if flags.any():  # long chains, extreme frequencies: those designs again, scaled
-            kern.response_scaled(m, kinv, tau, w, power, surface, view, np.flatnonzero(flags))
+        mode = (2 if surface else 0) + (1 if magnitude else 0)
+        direct = out.dtype == np.float64 or (out.dtype == np.complex128 and aligned)
+        if direct:  # the kernel writes the array itself
+            stream = given and out.nbytes >= _STREAM_BYTES
+            _compiled(kern, m, kinv, tau, w, power, mode, view.view(np.float64), stream)
+            return out
+        # single precision (or an unaligned complex128 out): computed in double into a small
+        # buffer, rounded once, by chunks
+        cols = view.shape[2] * (1 if magnitude else 2)
+        chunk = max(1, _NUMPY_CHUNK // max(f.size * cols, 1))
+        buf = np.empty((min(chunk, m.shape[0]), f.size, cols))
+        for d0 in range(0, m.shape[0], chunk):
+            part = slice(d0, d0 + chunk)
+            b = buf[: m[part].shape[0]]
+            _compiled(kern, m[part], kinv[part], tau[part], w, power, mode, b)
+            view[part] = b if magnitude else b.view(np.complex128)
         return out
     n = floor.n
     m, k, b = (np.reshape(a, (-1, 1, n)) for a in (floor.masses, floor.stiffness, floor.damping))
@@ -170,6 +186,17 @@ def transmissibility(
             H *= ((1j * w) ** power)[:, None]
         view[part] = np.abs(H) if magnitude else H
     return out
+
+
+def _compiled(kern, m, kinv, tau, w, power, mode, dest, stream=False):
+    """Run the compiled response into ``dest`` (float64, designs x nf x columns), threads over
+    designs; designs flagged out of the unscaled range are redone by the scaled kernel.
+    ``stream``: non-temporal stores (a large array the caller reuses: not in the cache)."""
+    flags = np.zeros(m.shape[0], np.uint8)
+    args = (m, kinv, tau, w, power, mode, dest, flags, bool(stream))
+    kern.run(kern.response, m.shape[0], m.size * w.size, *args)
+    if flags.any():  # long chains, extreme frequencies: those designs again, scaled
+        kern.response_scaled(m, kinv, tau, w, power, mode, dest, np.flatnonzero(flags))
 
 
 def _check_out(out, shape, magnitude):
