@@ -133,7 +133,10 @@ def surface_summaries(
             peak[part] = np.take_along_axis(g, arg[part, None], axis=-1)[:, 0]
             band_max[part] = np.max(g[:, inband], axis=-1) if any_band else np.nan
             np.square(g0, out=g0)
-            wrms[part] = np.sqrt(g0 @ c)
+            np.multiply(g0, c, out=g0)
+            # a row-wise sum, not g0 @ c: BLAS may sum a row in an order that depends on the
+            # chunk (alignment, threads), and a design's value must not depend on its chunk
+            wrms[part] = np.sqrt(np.sum(g0, axis=-1))
     else:
         flat = Floor(
             *(np.reshape(a, (-1, floor.n)) for a in (floor.masses, floor.stiffness, floor.damping)),
