@@ -1,14 +1,27 @@
-"""Execute a notebook with papermill (cwd = repository root) and read back what it glued."""
+"""Execute a notebook with papermill (cwd = repository root) and read back what it glued.
+
+``first_error`` checks a notebook's input validation without a kernel: papermill's own
+parameter injection, then the notebook's first cells run in this process. Each notebook test
+file keeps at least one bad-parameter case through a real papermill kernel (``execute``), so
+the kernel path (the error raised in the kernel, reported as ``PapermillExecutionError``)
+stays covered; the other bad cases run the same validation code at a fraction of the cost
+(a kernel start and the notebook's imports are about 2 s of CPU each).
+"""
 
 from __future__ import annotations
 
 import ast
 import math
+import os
 import re
+from dataclasses import dataclass
 from pathlib import Path
 
 import nbformat
 import papermill as pm
+from IPython.core.inputtransformer2 import TransformerManager
+from papermill.iorw import load_notebook_node
+from papermill.parameterize import parameterize_notebook
 
 ROOT = Path(__file__).resolve().parents[1]
 _NP_SCALAR = re.compile(r"np\.(?:float|int)\d*\((.*)\)")
@@ -52,3 +65,47 @@ def execute(template: Path, out: Path, **parameters) -> dict:
         progress_bar=False,
     )
     return glued_values(out)
+
+
+@dataclass
+class CellError:
+    """The first failing cell, with the attributes of ``papermill.PapermillExecutionError``."""
+
+    cell_index: int  # index among all cells, markdown included (papermill's cell_index)
+    exec_count: int  # code cells executed, the failing one included (papermill's exec_count)
+    ename: str  # the exception's class name
+    evalue: str  # the exception's message
+
+
+def first_error(template: Path, last_cell: int, **parameters) -> CellError:
+    """Run ``template``'s cells up to index ``last_cell`` with ``parameters`` injected, in process.
+
+    The parameters are injected by papermill's ``parameterize_notebook`` (the cell a papermill
+    run executes after the ``parameters`` cell); the code cells then run in order in a fresh
+    namespace with the repository root as working directory, as in a kernel. Returns the first
+    ``ValueError`` (the validation's error); any other exception propagates, and the test fails
+    when no cell up to ``last_cell`` rejects the parameters.
+    """
+    nb = parameterize_notebook(  # read and injected as papermill.execute_notebook does
+        load_notebook_node(str(template)), parameters, kernel_name="python3", language="python"
+    )
+    transform = TransformerManager().transform_cell
+    namespace: dict = {"__name__": "__main__"}
+    executed = 0
+    cwd = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        for index, cell in enumerate(nb.cells[: last_cell + 1]):
+            if cell.cell_type != "code":
+                continue
+            executed += 1
+            code = compile(transform(cell.source), f"{template.name}, cell {index}", "exec")
+            try:
+                exec(code, namespace)  # noqa: S102 - the notebook's own cell, as a kernel runs it
+            except ValueError as error:
+                return CellError(index, executed, type(error).__name__, str(error))
+    finally:
+        os.chdir(cwd)
+    raise AssertionError(
+        f"{template.name} with {parameters}: no cell up to cell {last_cell} rejected the parameters"
+    )

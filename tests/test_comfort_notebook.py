@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import papermill as pm
 import pytest
-from notebook_runner import glued_values
+from notebook_runner import first_error, glued_values
 
 import floorlib as fl
 
@@ -130,20 +130,27 @@ def test_best_isolation_design_against_brute_force(default, preset, key):
     assert (min(worst) <= 1.0) == (default[f"iso-tones-{key}"] != "none")
 
 
+def test_bad_parameters_stop_early(tmp_path):
+    """Through a papermill kernel: the error is reported from the validation cell."""
+    with pytest.raises(pm.PapermillExecutionError) as err:
+        pm.execute_notebook(
+            str(NOTEBOOK), str(tmp_path / "bad.ipynb"), parameters={"variant": 3}, cwd=str(ROOT)
+        )
+    assert err.value.ename == "ValueError" and "variant" in err.value.evalue
+    assert err.value.exec_count <= 4  # the validation cell, before any computation
+
+
 @pytest.mark.parametrize(
     "parameters, message",
     [
-        ({"variant": 3}, "variant"),
         ({"mp_min": -100.0}, "mp_min"),
         ({"Era_min": 30.0}, "Era_min"),
         ({"band_halfwidth": -1.0}, "band_halfwidth"),
         ({"n_loads_iso": 1}, "n_loads_iso"),
     ],
 )
-def test_bad_parameters_stop_early(tmp_path, parameters, message):
-    with pytest.raises(pm.PapermillExecutionError) as err:
-        pm.execute_notebook(
-            str(NOTEBOOK), str(tmp_path / "bad.ipynb"), parameters=parameters, cwd=str(ROOT)
-        )
-    assert err.value.ename == "ValueError" and message in err.value.evalue
-    assert err.value.exec_count <= 4  # the validation cell, before any computation
+def test_more_bad_parameters_stop_early(parameters, message):
+    """The same checks on the notebook's first cells run in process (no kernel start)."""
+    err = first_error(NOTEBOOK, 4, **parameters)
+    assert err.ename == "ValueError" and message in err.evalue
+    assert err.exec_count <= 4  # the validation cell, before any computation

@@ -7,7 +7,7 @@ import numpy as np
 import papermill as pm
 import pytest
 from dense_chain import first_peak, paper_chain
-from notebook_runner import ROOT, execute
+from notebook_runner import ROOT, execute, first_error
 
 import floorlib as fl
 from floorlib.paper import inverse as inv
@@ -172,17 +172,20 @@ def test_notebook_other_parameters(tmp_path):
     assert g["inv_n_starts"] == 2 and 1 <= g["inv_rank"] <= g["inv_n_params"]
 
 
+def test_notebook_bad_parameters(tmp_path):
+    """Through a papermill kernel."""
+    with pytest.raises(pm.PapermillExecutionError, match="n_starts"):
+        execute(NB, tmp_path / "out.ipynb", tables_dir=str(tmp_path), n_starts=0)
+
+
 @pytest.mark.parametrize(
-    "params, name",
-    [
-        ({"n_starts": 0}, "n_starts"),
-        ({"variant": 3}, "variant"),
-        ({"pair_starts": 1.5}, "pair_starts"),
-    ],
+    "params, name", [({"variant": 3}, "variant"), ({"pair_starts": 1.5}, "pair_starts")]
 )
-def test_notebook_bad_parameters(tmp_path, params, name):
-    with pytest.raises(pm.PapermillExecutionError, match=name):
-        execute(NB, tmp_path / "out.ipynb", tables_dir=str(tmp_path), **params)
+def test_notebook_more_bad_parameters(tmp_path, params, name):
+    """The same check on the notebook's first cells run in process (no kernel start): the
+    validation cell (cell 2, or 3 with papermill's injected cell) rejects the parameter."""
+    error = first_error(NB, 3, tables_dir=str(tmp_path), **params)
+    assert error.ename == "ValueError" and name in error.evalue
 
 
 def test_manifest_and_toc_list_the_notebook():

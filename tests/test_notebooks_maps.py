@@ -6,7 +6,7 @@ import numpy as np
 import papermill as pm
 import pytest
 import yaml
-from notebook_runner import execute
+from notebook_runner import execute, first_error
 
 ROOT = Path(__file__).resolve().parents[1]
 NB = ROOT / "notebooks"
@@ -18,12 +18,20 @@ def run(tmp_path, name, **parameters):
 
 
 def fails_early(tmp_path, name, field, **parameters):
+    """Through a papermill kernel (one case per notebook)."""
     with pytest.raises(pm.PapermillExecutionError) as info:
         run(tmp_path, name, **parameters)
     assert "ValueError" in info.value.ename
     assert field in info.value.evalue
     # papermill's injected-parameters cell comes after ours: validation is cell 3 at the latest
     assert info.value.cell_index <= 3
+
+
+def rejected(name, field, **parameters):
+    """The same checks on the notebook's first cells run in process (no kernel start)."""
+    error = first_error(NB / f"{name}.ipynb", 3, **parameters)
+    assert "ValueError" in error.ename
+    assert field in error.evalue
 
 
 def p(name):
@@ -106,9 +114,9 @@ def test_maps_variant1_bench_corrected(tmp_path):
 
 def test_maps_bad_parameters(tmp_path):
     fails_early(tmp_path, "resonance_maps", "variant", variant=3)
-    fails_early(tmp_path, "resonance_maps", "mp_min", mp_min=-100.0)
-    fails_early(tmp_path, "resonance_maps", "presets", presets="as_printed,warm")
-    fails_early(tmp_path, "resonance_maps", "confidence", confidence=1.5)
+    rejected("resonance_maps", "mp_min", mp_min=-100.0)
+    rejected("resonance_maps", "presets", presets="as_printed,warm")
+    rejected("resonance_maps", "confidence", confidence=1.5)
 
 
 # ----------------------------------------------------------------------------- sensitivity
@@ -177,5 +185,5 @@ def test_sensitivity_other_point_and_bad_input(tmp_path):
     scaling_laws(g)
     check_uncertainty(g)
     fails_early(tmp_path, "sensitivity", "preset", preset="nope")
-    fails_early(tmp_path, "sensitivity", "mp", mp=-5.0)
-    fails_early(tmp_path, "sensitivity", "n_samples", n_samples=10)
+    rejected("sensitivity", "mp", mp=-5.0)
+    rejected("sensitivity", "n_samples", n_samples=10)

@@ -10,7 +10,7 @@ import re
 import numpy as np
 import papermill as pm
 import pytest
-from notebook_runner import ROOT, execute
+from notebook_runner import ROOT, execute, first_error
 
 import floorlib as fl
 
@@ -29,10 +29,17 @@ def reads_as_written(g, *keys):
 
 
 def fails_early(tmp_path, template, field, **parameters):
+    """Through a papermill kernel (one case per notebook)."""
     with pytest.raises(pm.PapermillExecutionError) as info:
         run(tmp_path, template, **parameters)
     assert info.value.ename == "ValueError" and field in info.value.evalue
     assert info.value.cell_index <= 4, "bad input must stop in the first cells"
+
+
+def rejected(template, field, **parameters):
+    """The same checks on the notebook's first cells run in process (no kernel start)."""
+    error = first_error(ROOT / template, 4, **parameters)
+    assert error.ename == "ValueError" and field in error.evalue
 
 
 # --- bench: the paper's printed inputs, recomputed by hand --------------------------------
@@ -97,8 +104,8 @@ def test_bench_other_noise_and_seed(tmp_path):
 
 def test_bench_bad_parameters(tmp_path):
     fails_early(tmp_path, "notebooks/bench.ipynb", "noise", noise=-1.0)
-    fails_early(tmp_path, "notebooks/bench.ipynb", "table1", table1="data/missing.csv")
-    fails_early(tmp_path, "notebooks/bench.ipynb", "n_samples", n_samples=5)
+    rejected("notebooks/bench.ipynb", "table1", table1="data/missing.csv")
+    rejected("notebooks/bench.ipynb", "n_samples", n_samples=5)
 
 
 # --- derivation: the printed eq. 13 against floorlib's state matrix -----------------------

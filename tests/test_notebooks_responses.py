@@ -16,7 +16,7 @@ import numpy as np
 import papermill as pm
 import pytest
 import yaml
-from notebook_runner import execute
+from notebook_runner import execute, first_error
 from peak_reference import dense_peaks
 
 import floorlib as fl
@@ -34,11 +34,19 @@ def run(name: str, tmp: Path, **parameters) -> dict:
 
 
 def fails_early(name: str, tmp: Path, **parameters) -> str:
+    """Through a papermill kernel (one case per notebook): the error, its cell, its message."""
     with pytest.raises(pm.PapermillExecutionError) as info:
         run(name, tmp, **parameters)
     assert info.value.ename == "ValueError"
     assert info.value.cell_index <= VALIDATION_CELL, "bad input must stop in the first cells"
     return info.value.evalue
+
+
+def rejected(name: str, **parameters) -> str:
+    """The same checks on the notebook's first cells run in process (no kernel start)."""
+    error = first_error(ROOT / "notebooks" / f"{name}.ipynb", VALIDATION_CELL, **parameters)
+    assert error.ename == "ValueError"
+    return error.evalue
 
 
 def sdof(total_mass: float, k: float, b: float):
@@ -100,7 +108,7 @@ def test_schematics_other_parameters(schematics):
 
 def test_schematics_bad_parameters(tmp_path):
     assert "variants" in fails_early("floor_schematics", tmp_path, variants=[3])
-    assert "mp" in fails_early("floor_schematics", tmp_path, mp=-10.0)
+    assert "mp" in rejected("floor_schematics", mp=-10.0)
 
 
 # --- time responses ----------------------------------------------------------------------------
@@ -191,8 +199,8 @@ def test_time_response_other_parameters(time_other):
 
 def test_time_response_bad_parameters(tmp_path):
     assert "variant" in fails_early("time_response", tmp_path, variant=7)
-    assert "frequencies" in fails_early("time_response", tmp_path, frequencies=[5.0, -2.0])
-    assert "ramp_periods" in fails_early("time_response", tmp_path, ramp_periods=1.3)
+    assert "frequencies" in rejected("time_response", frequencies=[5.0, -2.0])
+    assert "ramp_periods" in rejected("time_response", ramp_periods=1.3)
 
 
 # --- layer AFRs ------------------------------------------------------------------------------
@@ -230,8 +238,8 @@ def test_layer_afr_against_one_mass_physics(afr_runs, which):
 
 def test_layer_afr_bad_parameters(tmp_path):
     assert "variant" in fails_early("layer_afr", tmp_path, variant=3)
-    assert "scale" in fails_early("layer_afr", tmp_path, scale="polar")
-    assert "n_samples" in fails_early("layer_afr", tmp_path, n_samples=3)
+    assert "scale" in rejected("layer_afr", scale="polar")
+    assert "n_samples" in rejected("layer_afr", n_samples=3)
 
 
 # --- the variants compared ---------------------------------------------------------------------
@@ -281,4 +289,4 @@ def test_comparison_claims(comparison):
 
 def test_comparison_bad_parameters(tmp_path):
     assert "mp_range" in fails_early("afr_comparison", tmp_path, mp_range=[300.0, 100.0])
-    assert "preset" in fails_early("afr_comparison", tmp_path, preset="guess")
+    assert "preset" in rejected("afr_comparison", preset="guess")
