@@ -28,10 +28,14 @@ book-full: $(STAMP)  ## re-execute every notebook, then build the book
 run: $(STAMP)  ## run one notebook: make run NB=notebooks/layer_afr.ipynb P="variant=1 mp=300" [OUT=x.ipynb]
 	$(BIN)/python tools/run_notebook.py $(NB) $(P) $(if $(OUT),-o $(OUT))
 
-test: $(STAMP)  ## lint and run the test suite
+# One pytest-xdist worker per core (at most 4); tests sharing an executed notebook, a wheel or a
+# browser stay on one worker (tests/conftest.py). PYTEST_ARGS="-n 0" runs them in one process.
+PYTEST_ARGS ?= -n auto --maxprocesses 4 --dist loadgroup
+
+test: $(STAMP)  ## lint and run the test suite (on every core: pytest-xdist)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest $(PYTEST_ARGS)
 
 format: $(STAMP)  ## format the code and strip notebook outputs
 	$(BIN)/ruff format .

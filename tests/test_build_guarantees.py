@@ -178,7 +178,9 @@ def test_readme_papermill_example_then_build_publishes_the_manifest_tables(tmp_p
     run = {
         "template": "notebooks/layer_afr.ipynb",
         "output": "notebooks/layer_afr_v1.ipynb",
-        "parameters": {"variant": 1, "points": 60},
+        # the smallest grid and sample the notebook accepts: what is tested is which table
+        # is published, not its values
+        "parameters": {"variant": 1, "points": 60, "n_samples": 50},
         "depends": ["data/floor_parameters.yml"],
     }
     write_manifest(tmp_path, {"runs": [run]})
@@ -188,7 +190,7 @@ def test_readme_papermill_example_then_build_publishes_the_manifest_tables(tmp_p
     capsys.readouterr()
     papermill = Path(sys.executable).with_name("papermill")
     cmd = [str(papermill), "notebooks/layer_afr.ipynb", str(tmp_path / "out.ipynb")]
-    cmd += ["-p", "variant", "1", "-p", "mp", "300", "-p", "points", "60"]
+    cmd += ["-p", "variant", "1", "-p", "mp", "300", "-p", "points", "60", "-p", "n_samples", "50"]
     subprocess.run(cmd, cwd=tmp_path, check=True, capture_output=True)
     assert tables(tmp_path) == published  # the manual run wrote nothing into build/
     assert build(tmp_path) == 0
