@@ -30,7 +30,7 @@ run: $(STAMP)  ## run one notebook: make run NB=notebooks/layer_afr.ipynb P="var
 
 # One pytest-xdist worker per core (at most 4); tests sharing an executed notebook, a wheel or a
 # browser stay on one worker (tests/conftest.py). PYTEST_ARGS="-n 0" runs them in one process.
-PYTEST_ARGS ?= -n auto --maxprocesses 4 --dist loadgroup
+PYTEST_ARGS ?= -n auto --maxprocesses 4 --dist loadscope
 
 test: $(STAMP)  ## lint and run the test suite (on every core: pytest-xdist)
 	$(BIN)/ruff check .

@@ -1,62 +1,48 @@
-"""Test-suite plumbing: keep tests that share an expensive fixture on one pytest-xdist worker.
+"""Test-suite plumbing: how ``make test`` spreads the tests over pytest-xdist workers.
 
-``make test`` runs the suite on two workers (``-n 2 --dist loadgroup``, pyproject's addopts).
-A module- or session-scoped fixture of this suite (an executed notebook, a built wheel, a
-headless Chromium) is computed once per worker that uses it, so its tests must not be spread
-over both workers: each test is put into an ``xdist_group`` named after the connected set of
-such fixtures it uses (two tests sharing any one of them share a group). Tests without one are
-distributed one by one. Without xdist (``-p no:xdist``, ``-n 0``) the marks do nothing.
+``make test`` runs ``pytest -n auto --dist loadscope``. A module- or session-scoped fixture (an
+executed notebook, the built wheel, a headless Chromium) is computed once per worker that uses
+it, so the tests of a file that defines one must stay on one worker. Plain ``loadscope`` keeps
+every file on one worker; this scheduler keeps only such files together and hands out every
+other test on its own, so the files of many independent slow tests (the book builder's, on
+tiny projects) are shared by all workers. Without xdist (``-n 0``) nothing here runs.
+
+(``--dist loadgroup`` with ``xdist_group`` marks would express the same, but pytest-xdist
+3.8 tags the node id through ``item._nodeid``, which pytest 9 no longer reads.)
 """
 
 from __future__ import annotations
 
-import inspect
+import re
+from functools import cache
 from pathlib import Path
 
-import pytest
-
 TESTS = Path(__file__).resolve().parent
+ROOT = TESTS.parent
+_SHARED_SCOPE = re.compile(r"""scope\s*=\s*["'](module|session)["']""")
 
 
-def _shared_fixtures(item: pytest.Item) -> list[str]:
-    """The module- or session-scoped fixtures defined in tests/ that ``item`` uses."""
-    info = getattr(item, "_fixtureinfo", None)
-    if info is None:  # doctests
-        return []
-    names = []
-    for name in info.names_closure:
-        defs = info.name2fixturedefs.get(name)
-        if not defs:
-            continue
-        fixturedef = defs[-1]
-        if fixturedef.scope not in ("module", "session"):
-            continue
-        code = getattr(inspect.unwrap(fixturedef.func), "__code__", None)
-        source = Path(code.co_filename).resolve() if code else None
-        if source is not None and source.parent == TESTS:
-            names.append(f"{source.stem}::{name}")
-    return names
+@cache
+def _shares_a_fixture(path: str) -> bool:
+    """Whether the test file at ``path`` (relative to the root) defines a module/session fixture."""
+    file = ROOT / path
+    return (
+        file.suffix == ".py"
+        and TESTS in file.parents
+        and bool(_SHARED_SCOPE.search(file.read_text()))
+    )
 
 
-def pytest_configure(config: pytest.Config) -> None:
-    # pytest-xdist registers it too; without xdist the marks must not warn
-    config.addinivalue_line("markers", "xdist_group(name): run on the worker of this group")
+def pytest_xdist_make_scheduler(config, log):
+    if config.getvalue("dist") != "loadscope":
+        return None
+    from xdist.scheduler import LoadScopeScheduling
 
+    class SharedFixtureScheduling(LoadScopeScheduling):
+        """``loadscope`` where a scope is a file with a shared fixture, else a single test."""
 
-def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
-    parent: dict[str, str] = {}
+        def _split_scope(self, nodeid: str) -> str:
+            path = nodeid.split("::", 1)[0]
+            return path if _shares_a_fixture(path) else nodeid
 
-    def find(x: str) -> str:
-        while parent.setdefault(x, x) != x:
-            parent[x] = parent[parent[x]]
-            x = parent[x]
-        return x
-
-    used = {id(item): _shared_fixtures(item) for item in items}
-    for names in used.values():
-        for other in names[1:]:
-            parent[find(other)] = find(names[0])
-    for item in items:
-        names = used[id(item)]
-        if names and not item.get_closest_marker("xdist_group"):
-            item.add_marker(pytest.mark.xdist_group(find(names[0])))
+    return SharedFixtureScheduling(config, log)
