@@ -17,6 +17,8 @@ import re
 from functools import cache
 from pathlib import Path
 
+import pytest
+
 TESTS = Path(__file__).resolve().parent
 ROOT = TESTS.parent
 _SHARED_SCOPE = re.compile(r"""scope\s*=\s*["'](module|session)["']""")
@@ -33,6 +35,7 @@ def _shares_a_fixture(path: str) -> bool:
     )
 
 
+@pytest.hookimpl(optionalhook=True)  # an xdist hook: unknown when xdist is not loaded
 def pytest_xdist_make_scheduler(config, log):
     if config.getvalue("dist") != "loadscope":
         return None

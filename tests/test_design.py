@@ -211,20 +211,11 @@ def test_paper_floor_isolation_against_brute_force_and_one_mass(preset):
     r = design.limit_range(fn, 0.2, 20.0, 1.0, n_grid=81, xtol=1e-5)
     assert len(r.intervals) == 1 and r.intervals[0][0] == 0.2
     end = r.intervals[0][1]
-    # brute force: every Era on a fine grid, worst gain by a dense solve at every load
+    # brute force: every Era on a fine grid, worst gain by a dense solve at every load (one
+    # call on the Era x load grid of designs: the same dense solves as one call per Era)
     era = np.linspace(0.2, 20.0, 4001)
-    worst = np.array(
-        [
-            np.max(
-                np.abs(
-                    fl.transmissibility_dense(
-                        fl.paper_floor(2, preset=preset, Era=e, mp=loads), [7.5]
-                    )[..., 0, -1]
-                )
-            )
-            for e in era
-        ]
-    )
+    grid = fl.paper_floor(2, preset=preset, Era=era[:, None], mp=loads[None, :])
+    worst = np.abs(fl.transmissibility_dense(grid, [7.5])[..., 0, -1]).max(axis=-1)
     brute_end = era[np.flatnonzero(worst <= 1.0)[-1]]
     assert end == pytest.approx(brute_end, abs=era[1] - era[0])
     floor = fl.paper_floor(2, preset=preset)
