@@ -113,14 +113,9 @@ def test_best_isolation_design_against_brute_force(default, preset, key):
     half-power width of ~2 Hz: ~1 %; tolerance 2 %)."""
     loads = np.linspace(default["mp-min"], default["mp-max"], 2 * int(default["n-loads-iso"]) - 1)
     era = np.linspace(default["era-min"], default["era-max"], 161)
-    worst = [
-        np.abs(
-            fl.transmissibility_dense(
-                fl.paper_floor(2, preset=preset, Era=e, mp=loads), [7.5, 38.0]
-            )
-        )[..., -1].max()
-        for e in era
-    ]
+    # one dense solve over the Era x load grid of designs (the same solves as one call per Era)
+    grid = fl.paper_floor(2, preset=preset, Era=era[:, None], mp=loads[None, :])
+    worst = np.abs(fl.transmissibility_dense(grid, [7.5, 38.0])[..., -1]).max(axis=(1, 2))
     best = default[f"iso-tones-{key}-best"]
     assert min(worst) >= best * (1 - 1e-6)
     assert min(worst) <= best * (1 + 2e-2)
