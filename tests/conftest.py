@@ -13,7 +13,7 @@ tiny projects) are shared by all workers. Without xdist (``-n 0``) nothing here 
 
 from __future__ import annotations
 
-import re
+import ast
 from functools import cache
 from pathlib import Path
 
@@ -21,18 +21,84 @@ import pytest
 
 TESTS = Path(__file__).resolve().parent
 ROOT = TESTS.parent
-_SHARED_SCOPE = re.compile(r"""scope\s*=\s*["'](module|session)["']""")
+
+
+def _fixture_scope(decorator: ast.expr) -> str | None:
+    """The scope of a ``@pytest.fixture(...)`` decorator ("function" if none), else None."""
+    call = decorator if isinstance(decorator, ast.Call) else None
+    target = call.func if call else decorator
+    if not (isinstance(target, ast.Attribute) and target.attr == "fixture"):
+        return None
+    for keyword in call.keywords if call else []:
+        if keyword.arg == "scope" and isinstance(keyword.value, ast.Constant):
+            return str(keyword.value.value)
+    return "function"
+
+
+def _arguments(node: ast.FunctionDef) -> set[str]:
+    return {a.arg for a in node.args.args + node.args.kwonlyargs}
 
 
 @cache
-def _shares_a_fixture(path: str) -> bool:
-    """Whether the test file at ``path`` (relative to the root) defines a module/session fixture."""
+def _groups(path: str) -> dict[str, str]:
+    """Test function name -> its group in the test file at ``path`` (relative to the root).
+
+    Tests that use (directly or through another fixture) one of the file's module- or
+    session-scoped fixtures share a group with every test using any fixture connected to it;
+    a test taking ``request`` (``request.getfixturevalue``) joins every such fixture of the
+    file. Tests without one are absent (each is its own scope). An unreadable file: one group.
+    """
     file = ROOT / path
-    return (
-        file.suffix == ".py"
-        and TESTS in file.parents
-        and bool(_SHARED_SCOPE.search(file.read_text()))
-    )
+    if file.suffix != ".py" or TESTS not in file.parents:
+        return {}
+    try:
+        tree = ast.parse(file.read_text())
+    except (OSError, SyntaxError):
+        return {"*": path}
+    functions = [n for n in tree.body if isinstance(n, ast.FunctionDef)]
+    scopes = {
+        f.name: scope
+        for f in functions
+        for scope in map(_fixture_scope, f.decorator_list)
+        if scope is not None
+    }
+    shared = {name for name, scope in scopes.items() if scope in ("module", "session")}
+    parent = {name: name for name in shared}
+
+    def find(x: str) -> str:
+        while parent[x] != x:
+            x = parent[x]
+        return x
+
+    def uses(node: ast.FunctionDef) -> set[str]:
+        found, todo = set(), list(_arguments(node))
+        by_name = {f.name: f for f in functions if f.name in scopes}
+        while todo:
+            name = todo.pop()
+            if name == "request":
+                found |= shared
+            elif name in by_name and name not in found:
+                found.add(name)
+                todo.extend(_arguments(by_name[name]))
+        return found & shared
+
+    groups = {}
+    for node in functions:
+        used = sorted(uses(node) | ({node.name} & shared))
+        for other in used[1:]:
+            parent[find(other)] = find(used[0])
+        if used and node.name.startswith("test"):
+            groups[node.name] = used[0]
+    return {name: f"{path}::{find(first)}" for name, first in groups.items()}
+
+
+def _scope(nodeid: str) -> str:
+    """The work unit of ``nodeid``: its fixture group in its file, else the test alone."""
+    path, _, rest = nodeid.partition("::")
+    groups = _groups(path)
+    if "*" in groups:
+        return groups["*"]
+    return groups.get(rest.split("[", 1)[0].split("::", 1)[0], nodeid)
 
 
 @pytest.hookimpl(optionalhook=True)  # an xdist hook: unknown when xdist is not loaded
@@ -42,10 +108,9 @@ def pytest_xdist_make_scheduler(config, log):
     from xdist.scheduler import LoadScopeScheduling
 
     class SharedFixtureScheduling(LoadScopeScheduling):
-        """``loadscope`` where a scope is a file with a shared fixture, else a single test."""
+        """``loadscope`` where a scope is the tests sharing a fixture, else a single test."""
 
         def _split_scope(self, nodeid: str) -> str:
-            path = nodeid.split("::", 1)[0]
-            return path if _shares_a_fixture(path) else nodeid
+            return _scope(nodeid)
 
     return SharedFixtureScheduling(config, log)
