@@ -76,6 +76,47 @@ LAYER_COLOURS = {
 PRESET_COLOURS = {"as_printed": "#0072B2", "bench_corrected": "#D55E00"}
 #: how the presets are named in figures
 PRESET_LABELS = {"as_printed": "as printed", "bench_corrected": "bench-corrected"}
+#: the paper's symbol (matplotlib mathtext) of each parameter of data/floor_parameters.yml
+PARAMETER_SYMBOLS = {
+    "Cra": r"$C_{ra}$",
+    "bra": r"$\beta_{ra}$",
+    "Era": r"$E_{ra}$",
+    "Cam": r"$C_{am}$",
+    "bam": r"$\beta_{am}$",
+    "a": r"$a$",
+    "Ccov": r"$C_{cov}$",
+    "bcov": r"$\beta_{cov}$",
+    "rho_w": r"$\gamma_w$",
+    "F": r"$F$",
+    "sp": r"$s_p$",
+    "d": r"$d$",
+    "rho_p": r"$\gamma_p$",
+    "mp": r"$m_p$",
+    "S": r"$S$",
+}
+
+
+def parameter_symbol(name: str) -> str:
+    """The paper's symbol of the parameter ``name`` for a figure label (the name if unknown).
+
+    Parameters
+    ----------
+    name : str
+        A parameter name of data/floor_parameters.yml (``"Cra"``, ``"rho_p"``, ...).
+
+    Returns
+    -------
+    str
+        Matplotlib mathtext, e.g. ``"$C_{ra}$"``.
+
+    Examples
+    --------
+    >>> print(parameter_symbol("bra"), parameter_symbol("other"))
+    $\\beta_{ra}$ other
+    """
+    return PARAMETER_SYMBOLS.get(name, name)
+
+
 #: line style of each floor variant
 VARIANT_COLOURS = {1: "#009E73", 2: "#CC79A7"}
 
@@ -1059,7 +1100,10 @@ def plot_tornado(parameters, s_fr, s_peak, assumed, title: str | None = None):
     fig, axes = figure(1, 2, figsize=(FIG_WIDTH, 1.3 + 0.26 * n), sharey=True)
     y = np.arange(n)
     colours = [SERIES_COLOURS[4] if a else SERIES_COLOURS[0] for a in assumed]
-    labels = [f"{p} (assumed)" if a else p for p, a in zip(parameters, assumed, strict=True)]
+    labels = [
+        f"{parameter_symbol(p)} (assumed)" if a else parameter_symbol(p)
+        for p, a in zip(parameters, assumed, strict=True)
+    ]
     for ax, values, what in (
         (axes[0], s_fr, "(a) first resonance $f_r$"),
         (axes[1], s_peak, "(b) peak $|Y_p/Y_0|$"),
@@ -1103,7 +1147,7 @@ def plot_sensitivity_over_load(loads, curves_fr: Mapping, curves_peak: Mapping, 
         style = dict(
             color=SERIES_COLOURS[k % len(SERIES_COLOURS)],
             ls="--" if assumed[p] else "-",
-            label=f"{p} (assumed)" if assumed[p] else p,
+            label=f"{parameter_symbol(p)} (assumed)" if assumed[p] else parameter_symbol(p),
         )
         style["lw"] = 1.5 if assumed[p] else 2.3  # a dashed line over an equal solid one shows both
         ax1.plot(loads, curves_fr[p], **style)

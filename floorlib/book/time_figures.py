@@ -46,6 +46,8 @@ def plot_time_windows(responses, names, start: bool = True, periods: float = 3.0
     -------
     matplotlib Figure
     """
+    from matplotlib.ticker import MaxNLocator
+
     fig, axes = figure(
         len(responses), 2, figsize=(FIG_WIDTH, 0.9 + 1.9 * len(responses)), squeeze=False
     )
@@ -61,6 +63,7 @@ def plot_time_windows(responses, names, start: bool = True, periods: float = 3.0
                 style["lw"] = 0.7 * style["lw"]
                 ax.plot(t, x[:, j], **style, label=name)
             ax.set_xlim(t[0], t[-1])
+            ax.xaxis.set_major_locator(MaxNLocator(4))  # no colliding tick labels
         if start and smooth is not None:
             s = smooth[i]
             ks = _window(s, True, periods)
