@@ -21,6 +21,10 @@ NBSP = "\xa0"
 
 
 def _load(name):
+    # one module object per tool: a second build_book in sys.modules breaks the builder's
+    # process pool (it pickles build_book.execute by name) for the tests run after this one
+    if name in sys.modules:
+        return sys.modules[name]
     spec = importlib.util.spec_from_file_location(name, REPO / "tools" / f"{name}.py")
     mod = importlib.util.module_from_spec(spec)
     sys.modules[name] = mod
