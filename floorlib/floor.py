@@ -59,6 +59,27 @@ class Floor:
         )
 
 
+def _chain_shape(arrays: dict, given: dict) -> tuple[int, tuple]:
+    """``(n, design-grid shape)`` of the arrays ``masses``, ``stiffness``, ``damping`` (last
+    axis: the chain), or a ValueError naming the argument (``given``: the caller's values of
+    stiffness and damping, for the message). Shared by :func:`chain` and :mod:`floorlib.sweep`."""
+    n = arrays["masses"].shape[-1]
+    for name in ("stiffness", "damping"):
+        if arrays[name].shape[-1] != n:
+            fail(
+                name,
+                given[name],
+                f"one link per mass: {n} masses, but {arrays[name].shape[-1]} {name} values "
+                "(link i joins mass i-1, or the car base, to mass i)",
+            )
+    try:
+        shape = np.broadcast_shapes(*(a.shape[:-1] for a in arrays.values()))
+    except ValueError:
+        shapes = {k: a.shape for k, a in arrays.items()}
+        fail("masses, stiffness, damping", shapes, "design-grid shapes that broadcast")
+    return n, shape
+
+
 def chain(masses, stiffness, damping, mass_names=None, link_names=None) -> Floor:
     """A :class:`Floor` for any chain of masses and spring-damper links.
 
@@ -109,20 +130,7 @@ def chain(masses, stiffness, damping, mass_names=None, link_names=None) -> Floor
             expect = "non-negative" if allow_zero else "positive"
             fail(name, value, f"{expect} values [{unit}]; {a[bad].ravel()[0]:g} is not")
         arrays[name] = a
-    n = arrays["masses"].shape[-1]
-    for name in ("stiffness", "damping"):
-        if arrays[name].shape[-1] != n:
-            fail(
-                name,
-                {"stiffness": stiffness, "damping": damping}[name],
-                f"one link per mass: {n} masses, but {arrays[name].shape[-1]} {name} values "
-                "(link i joins mass i-1, or the car base, to mass i)",
-            )
-    try:
-        shape = np.broadcast_shapes(*(a.shape[:-1] for a in arrays.values()))
-    except ValueError:
-        shapes = {k: a.shape for k, a in arrays.items()}
-        fail("masses, stiffness, damping", shapes, "design-grid shapes that broadcast")
+    n, shape = _chain_shape(arrays, {"stiffness": stiffness, "damping": damping})
     m, k, b = (np.broadcast_to(arrays[x], shape + (n,)).copy() for x in arrays)
     mass_names = (
         tuple(mass_names) if mass_names is not None else tuple(f"m{i + 1}" for i in range(n))

@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from .floor import chain
+from .floor import _chain_shape, chain
 from .summaries import Summaries, surface_summaries
 from .validation import fail, real_array
 
@@ -190,20 +190,7 @@ def sweep_summaries(
             "at least one Dask array chunked over designs (for arrays in memory, "
             "floorlib.summaries.surface_summaries)",
         )
-    n = arrays["masses"].shape[-1]
-    for name, value in (("stiffness", stiffness), ("damping", damping)):
-        if arrays[name].shape[-1] != n:
-            fail(
-                name,
-                value,
-                f"one link per mass: {n} masses, but {arrays[name].shape[-1]} {name} values "
-                "(link i joins mass i-1, or the car base, to mass i)",
-            )
-    try:
-        shape = np.broadcast_shapes(*(a.shape[:-1] for a in arrays.values()))
-    except ValueError:
-        shapes = {k: a.shape for k, a in arrays.items()}
-        fail("masses, stiffness, damping", shapes, "design-grid shapes that broadcast")
+    n, shape = _chain_shape(arrays, {"stiffness": stiffness, "damping": damping})
     # every other argument is checked now, on one design, so a bad one fails here and not
     # inside a task; the same call gives f as the in-memory function reads it
     kwargs = dict(band=band, base_rms=base_rms, weighting_name=weighting_name, engine=engine)

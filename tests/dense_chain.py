@@ -54,3 +54,26 @@ def paper_chain(Cra, bra, Cam, bam, Ccov, bcov, m_beams, m_plywood, mp, Era, a, 
     k = [Cra * Era * S, Cam * share, Cam * S, Ccov * S]
     b = [bra * Era * S, bam * share, bam * S, bcov * S]
     return m, k, b
+
+
+def thomas_mpmath(m, k, b, f, dps=40):
+    """``Y_i / Y_0`` of one chain at ``f`` [Hz] in mpmath (``dps`` digits): Gaussian elimination
+    of the tridiagonal dynamic stiffness (C + j w B - w^2 M) Y = (k_0 + j w b_0) Y_0 from the base
+    up, then back substitution (the Thomas algorithm, the other direction from the kernels)."""
+    import mpmath as mp
+
+    mp.mp.dps = dps
+    n = len(m)
+    w = 2 * mp.pi * mp.mpf(f)
+    z = [mp.mpf(k[i]) + 1j * w * mp.mpf(b[i]) for i in range(n)]
+    diag = [z[i] + (z[i + 1] if i + 1 < n else 0) - w * w * mp.mpf(m[i]) for i in range(n)]
+    c, d = [mp.mpc(0)] * n, [mp.mpc(0)] * n
+    for i in range(n):
+        den = diag[i] + (z[i] * c[i - 1] if i else 0)
+        c[i] = -z[i + 1] / den if i + 1 < n else 0
+        d[i] = ((z[0] if i == 0 else 0) + (z[i] * d[i - 1] if i else 0)) / den
+    y = [mp.mpc(0)] * n
+    y[-1] = d[-1]
+    for i in range(n - 2, -1, -1):
+        y[i] = d[i] - c[i] * y[i + 1]
+    return y

@@ -5,6 +5,7 @@ Performance is measured by ``tools/benchmark.py``, never here: these tests pin o
 
 import numpy as np
 import pytest
+from dense_chain import thomas_mpmath
 
 import floorlib as fl
 
@@ -310,31 +311,8 @@ def test_resonance_of_random_designs_over_wide_ranges(engine, wide_designs):
         # the peak is the gain at fr: a 40-digit reference (the dense solve in double is off by
         # up to 1e-8 at these sharp peaks, gains up to 5e3); 1e-10 = n eps times that gain, x 10
         m, k, b = floor.masses, floor.stiffness, floor.damping
-        gain = [float(abs(_thomas_mpmath(m[d], k[d], b[d], fr[d])[-1])) for d in range(20)]
+        gain = [float(abs(thomas_mpmath(m[d], k[d], b[d], fr[d])[-1])) for d in range(20)]
         np.testing.assert_allclose(peak[:20], gain, rtol=1e-10)
-
-
-def _thomas_mpmath(m, k, b, f, dps=40):
-    """Y_i / Y_0 of one chain at ``f`` [Hz] in mpmath (``dps`` digits): Gaussian elimination of
-    the tridiagonal dynamic stiffness (C + j w B - w^2 M) Y = (k_0 + j w b_0) Y_0 from the base up,
-    then back substitution (the Thomas algorithm, the other direction from the kernels)."""
-    import mpmath as mp
-
-    mp.mp.dps = dps
-    n = len(m)
-    w = 2 * mp.pi * mp.mpf(f)
-    z = [mp.mpf(k[i]) + 1j * w * mp.mpf(b[i]) for i in range(n)]
-    diag = [z[i] + (z[i + 1] if i + 1 < n else 0) - w * w * mp.mpf(m[i]) for i in range(n)]
-    c, d = [mp.mpc(0)] * n, [mp.mpc(0)] * n
-    for i in range(n):
-        den = diag[i] + (z[i] * c[i - 1] if i else 0)  # off-diagonal -z_i: -(-z_i) c_{i-1}
-        c[i] = -z[i + 1] / den if i + 1 < n else 0
-        d[i] = ((z[0] if i == 0 else 0) + (z[i] * d[i - 1] if i else 0)) / den
-    y = [mp.mpc(0)] * n
-    y[-1] = d[-1]
-    for i in range(n - 2, -1, -1):
-        y[i] = d[i] - c[i] * y[i + 1]
-    return y
 
 
 @pytest.mark.parametrize("engine", ENGINES)
@@ -358,7 +336,7 @@ def test_long_chains_are_finite_and_match_mpmath(engine, n):
     assert np.all(np.isfinite(H)) and np.all(np.isfinite(G)) and np.all(np.isfinite(S))
     tiny = 0
     for jf in range(0, 13, 2):
-        ref = _thomas_mpmath(m, k, b, f[jf])
+        ref = thomas_mpmath(m, k, b, f[jf])
         for i in range(n):
             a = float(abs(ref[i]))
             if 1e-290 < a < 1e290:

@@ -9,7 +9,7 @@ recursion over- or underflows. Performance is measured by ``tools/benchmark.py``
 
 import numpy as np
 import pytest
-from dense_chain import matrices
+from dense_chain import matrices, thomas_mpmath
 
 import floorlib as fl
 
@@ -78,28 +78,6 @@ def test_every_mode_on_a_mixed_grid_equals_the_dense_solve(
     for d in np.ndindex(3, 4, 2):
         want = expected(ref[d], f, quantity, output, magnitude)
         np.testing.assert_allclose(got[d], want, rtol=1e-10, atol=0, err_msg=str(d))
-
-
-def thomas_mpmath(m, k, b, f, dps=40):
-    """``Y_i / Y_0`` of one chain at ``f`` [Hz] in mpmath: elimination of the tridiagonal dynamic
-    stiffness from the base up, then back substitution (the other direction from the kernels)."""
-    import mpmath as mp
-
-    mp.mp.dps = dps
-    n = len(m)
-    w = 2 * mp.pi * mp.mpf(f)
-    z = [mp.mpf(k[i]) + 1j * w * mp.mpf(b[i]) for i in range(n)]
-    diag = [z[i] + (z[i + 1] if i + 1 < n else 0) - w * w * mp.mpf(m[i]) for i in range(n)]
-    c, d = [mp.mpc(0)] * n, [mp.mpc(0)] * n
-    for i in range(n):
-        den = diag[i] + (z[i] * c[i - 1] if i else 0)
-        c[i] = -z[i + 1] / den if i + 1 < n else 0
-        d[i] = ((z[0] if i == 0 else 0) + (z[i] * d[i - 1] if i else 0)) / den
-    y = [mp.mpc(0)] * n
-    y[-1] = d[-1]
-    for i in range(n - 2, -1, -1):
-        y[i] = d[i] - c[i] * y[i + 1]
-    return y
 
 
 @pytest.fixture(scope="module", params=[100, 500])
