@@ -150,3 +150,15 @@ def test_glued_figure_reads_the_image_papermill_recorded(tmp_path):
         gf.glued_image(path, "x")
     with pytest.raises(KeyError, match="no glue key 'nope'"):
         gf.glued_image(path, "nope")
+
+
+def test_glued_numbers_with_a_format_spec_are_written_as_the_formatter_writes_them():
+    be = sys.modules.get("book_ext") or _load("book_ext")
+    nnbsp, minus = "\u202f", "\u2212"
+    assert be.format_plain_text("764115.3", ",.0f") == f"764{nnbsp}115"  # not 764,115
+    assert be.format_plain_text("1234567", ",d") == f"1{nnbsp}234{nnbsp}567"
+    assert be.format_plain_text("-0.3612", ".2f") == f"{minus}0.36"  # not a hyphen
+    assert be.format_plain_text("np.float64(-1.25)", "+.1f") == f"{minus}1.2"
+    assert be.format_plain_text("1.7", "+.1f") == "+1.7"
+    assert be.format_plain_text("-0.5", "s") == "-0.5"  # text glued as text is left alone
+    assert be.format_plain_text("12345.6", ".0f") == "12346"  # no grouping asked, none added

@@ -20,6 +20,8 @@ Loaded through ``sphinx: local_extensions`` in ``_config.yml``.
    apply a format (``{glue:text}`nb::x:.2f``` -> "could not convert string to
    float") and shows the repr unformatted. Here the repr is unwrapped first, so
    ``glue("x", arr.max())`` works like ``glue("x", float(arr.max()))``.
+5. A number glued with a format spec is written as the book's one formatter writes numbers:
+   a true minus sign and digit groups split by a narrow no-break space.
 """
 
 from __future__ import annotations
@@ -62,10 +64,20 @@ _NUMPY_SCALAR = re.compile(r"^np\.(?:float|int|uint|complex|bool|str|bytes)\w*\(
 _format_plain_text = _glue_crossref.format_plain_text
 
 
+_GROUP_COMMA = re.compile(r"(?<=\d),(?=\d{3}(?!\d))")
+_LEADING_HYPHEN = re.compile(r"^([+]?)-(?=[\d.])")
+
+
 def format_plain_text(text: str, fmt_spec: str) -> str:
-    """myst-nb's glue formatting, after unwrapping a NumPy 2 scalar repr."""
+    """myst-nb's glue formatting, after unwrapping a NumPy 2 scalar repr; a number formatted
+    by a spec (``:,.0f``, ``:.2f``) is then written as :mod:`floorlib.format` writes numbers:
+    a true minus sign and digit groups split by a narrow no-break space (``−0.36``,
+    ``190 835``), not ``-0.36`` and ``190,835``."""
     m = _NUMPY_SCALAR.match(text.strip())
-    return _format_plain_text(m.group(1) if m else text, fmt_spec)
+    out = _format_plain_text(m.group(1) if m else text, fmt_spec)
+    if fmt_spec and fmt_spec[-1] in "dfFgG%":
+        out = _LEADING_HYPHEN.sub("\\1\u2212", _GROUP_COMMA.sub("\u202f", out))
+    return out
 
 
 def _drop_thebe_scripts(app: Sphinx) -> None:
