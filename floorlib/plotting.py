@@ -31,6 +31,15 @@ __all__ = [
 _CYCLE = ["#555555", "#8C564B", "#0072B2", "#56B4E9", "#D55E00", "#009E73", "#CC79A7"]
 
 
+def _label_log_axis(axis, subs, text) -> None:
+    """Major ticks of a log axis at ``subs`` x 10^k labelled ``text(value)``; no minor labels."""
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+
+    axis.set_major_locator(LogLocator(base=10, subs=subs))
+    axis.set_major_formatter(FuncFormatter(lambda v, _: text(v)))
+    axis.set_minor_formatter(NullFormatter())
+
+
 def plain_log_axis(axis, subs=(1.0, 2.0, 5.0)) -> None:
     """Label a logarithmic axis with plain numbers at 1, 2, 5 x 10^k (``1, 2, 5, 10, 20, ...``).
 
@@ -41,11 +50,7 @@ def plain_log_axis(axis, subs=(1.0, 2.0, 5.0)) -> None:
     subs : sequence of float
         Mantissas [-] to label.
     """
-    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
-
-    axis.set_major_locator(LogLocator(base=10, subs=subs))
-    axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
-    axis.set_minor_formatter(NullFormatter())
+    _label_log_axis(axis, subs, lambda v: f"{v:g}")
 
 
 def format_value(value: float, unit: str = "", digits: int = 3) -> str:
@@ -289,11 +294,7 @@ def sci_log_axis(axis, subs=(1.0, 3.0)) -> None:
     subs : sequence of float
         Mantissas [-] to label.
     """
-    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
-
-    axis.set_major_locator(LogLocator(base=10, subs=subs))
-    axis.set_major_formatter(FuncFormatter(lambda v, _: format_value(v, digits=2)))
-    axis.set_minor_formatter(NullFormatter())
+    _label_log_axis(axis, subs, lambda v: format_value(v, digits=2))
 
 
 def plot_afr(f, amplitude, names, ax=None, resonance=None, scale: str = "loglog"):

@@ -398,16 +398,8 @@ def test_reduction_peak_reading_is_the_responses_chapters(chapters):
 def surface_and_plywood_by_dense_solve(floor, f):
     """|Y_i/Y_0| of every mass from Newton's law, (C + j w B - w^2 M) Y = c0 + j w b0, dense."""
     m, k, b = floor.masses, floor.stiffness, floor.damping
-    n = m.size
-    M, B, C = np.diag(m), np.zeros((n, n)), np.zeros((n, n))
-    for i in range(n):  # link i joins mass i-1 (the base for i = 0) to mass i
-        for K, x in ((C, k[i]), (B, b[i])):
-            K[i, i] += x
-            if i > 0:
-                K[i - 1, i - 1] += x
-                K[i, i - 1] -= x
-                K[i - 1, i] -= x
-    rhs = np.zeros(n, complex)
+    M, B, C = matrices(m, k, b)  # link i joins mass i-1 (the base for i = 0) to mass i
+    rhs = np.zeros(m.size, complex)
     out = []
     for w in 2 * np.pi * np.asarray(f):
         rhs[0] = k[0] + 1j * w * b[0]
