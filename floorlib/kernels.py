@@ -20,13 +20,16 @@ surface's magnitude needs no complex product at all:
 **At the machine's limit.** :func:`response` is one compiled version for every output (complex
 or magnitude, every mass or the surface, any quantity): it writes float64 (a complex output
 through its float64 view) and takes the mode as a number. Per block of frequencies, each role
-of the state (real and imaginary ``Yt`` of each mass, ``G``, ...) is one row, so every loop over
-the block's frequencies is branch-free and LLVM's overlap checks let it vectorise; divisions
-follow numpy's error model (no zero-division branch in the loop). The block is written to the
-output contiguously. Into a large reused ``out=`` with non-temporal stores (``movntpd`` per
-complex value, ``movnti`` per real one): one memory write per cache line, not a read for
-ownership and a write, as ``np.copyto`` writes. A fresh output is written through the cache:
-its page faults have just zeroed those lines there (non-temporal stores measured slower).
+of the state (real and imaginary ``Yt`` of each mass, ``G``, ...) is one row of one work array,
+so every loop over the block's frequencies is branch-free and LLVM's overlap checks let it
+vectorise; divisions follow numpy's error model (no zero-division branch in the loop). Each
+pass over a block takes two links of the chain, so the state of a frequency stays in registers
+between them and the rows are read and written half as often (an odd chain starts with a link
+that changes nothing: ``k = b = m = 0`` is exactly the identity). The block is written to the
+output contiguously, one frequency's values after the other. Into a large reused ``out=`` with
+non-temporal stores (``movnti``, whole lines in order): one memory write per cache line, not a
+read for ownership and a write, as ``np.copyto`` writes. A fresh output is written through the
+cache: its page faults have just zeroed those lines there (non-temporal stores measured slower).
 
 **Any chain length.** For long chains or high frequencies ``Yt`` grows like the product of the
 links' ``w^2 m / k`` and overflows double precision (n = 100 at 1 kHz: 10³⁰⁰), although the answer
@@ -117,21 +120,28 @@ def _stream(typingctx, arr, index, value):
 
 
 @intrinsic
-def _stream2(typingctx, arr, index, re, im):
-    """``arr[index:index + 2] = re, im`` as one non-temporal 16-byte store (``movntpd``); the
-    address must be 16-byte aligned."""
-    sig = types.void(arr, index, re, im)
+def _put(typingctx, arr, index, value):
+    """``arr[index] = value`` (1-D float64), without the negative-index wrap-around."""
+    sig = types.void(arr, index, value)
 
     def codegen(context, builder, signature, args):
-        a, i, x, y = args
+        a, i, v = args
         data = context.make_array(signature.args[0])(context, builder, a).data
-        vt = ir.VectorType(ir.DoubleType(), 2)
-        v = builder.insert_element(ir.Constant(vt, None), x, ir.Constant(ir.IntType(32), 0))
-        v = builder.insert_element(v, y, ir.Constant(ir.IntType(32), 1))
-        store = builder.store(v, builder.bitcast(builder.gep(data, [i]), vt.as_pointer()), 16)
-        one = ir.Constant(ir.IntType(32), 1)
-        store.set_metadata("nontemporal", builder.module.add_metadata([one]))
+        builder.store(v, builder.gep(data, [i]))
         return context.get_dummy_value()
+
+    return sig, codegen
+
+
+@intrinsic
+def _get(typingctx, arr, index):
+    """``arr[index]`` (1-D float64), without the negative-index wrap-around."""
+    sig = types.float64(arr, index)
+
+    def codegen(context, builder, signature, args):
+        a, i = args
+        data = context.make_array(signature.args[0])(context, builder, a).data
+        return builder.load(builder.gep(data, [i]))
 
     return sig, codegen
 
@@ -153,6 +163,21 @@ def _fence(typingctx):
 # --- the response -------------------------------------------------------------------------------
 
 
+@nb.njit(cache=True, nogil=True)
+def _write(o, wf, src, cols, j0, nb_, stream):
+    """Frequencies ``j0 .. j0 + nb_`` of ``o`` (``cols`` values each, contiguous) from the work
+    rows: value ``c`` of frequency ``j0 + jj`` is ``wf[src[c] + jj]``; non-temporal stores
+    (``movnti``: whole lines, in order) when ``stream``."""
+    for jj in range(nb_):
+        k = cols * (j0 + jj)
+        for c in range(cols):
+            v = _get(wf, src[c] + jj)
+            if stream:
+                _stream(o, k + c, v)
+            else:
+                _put(o, k + c, v)
+
+
 @nb.njit(cache=True, nogil=True, error_model="numpy")
 def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
     """Fill ``out[d0:d1]`` with ``(j w)^power Y_i / Y_0`` of designs ``d0:d1``, or its magnitude.
@@ -162,162 +187,166 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
     serves every output: ``mode`` 0 every mass, complex (``columns = 2 n``: the complex128
     output viewed as float64), 1 every mass, magnitude (``n``), 2 the surface, complex (2),
     3 the surface, magnitude (1). ``stream``: non-temporal stores, for a large ``out`` the
-    caller reuses (then a complex ``out`` must be 16-byte aligned, as numpy allocates it:
-    one aligned 16-byte store per value); else through the cache (a fresh output's pages
-    were just zeroed there by the page faults).
+    caller reuses; else through the cache (a fresh output's pages were just zeroed there by
+    the page faults).
     ``flags[d] = 1`` where a frequency left the safe range: :func:`response_scaled` redoes it.
 
     Per design, per block of frequencies, the state of every frequency lives in work rows
-    (one allocation per call, in L1/L2 cache); every loop over the block's frequencies is
-    branch-free and vectorised; the block is written to ``out`` contiguously.
+    (one allocation per call, in L1 cache); every loop over the block's frequencies is
+    branch-free and vectorised and takes two links per pass (the state stays in registers
+    between them); the block is written to ``out`` contiguously.
     """
     n = m.shape[1]
     nf = w.shape[0]
     magnitude = (mode & 1) != 0
     surface = (mode & 2) != 0
     cols = out.shape[2]  # 2 n, n, 2 or 1
-    rows = 1 if surface else n + 1
+    # rows of Y (real part; the imaginary part ``rows`` further): row i + 1 mass i, row 0 the
+    # base, row n + 1 the start above the top; the surface needs only three, in turn
+    rows = 3 if surface else n + 2
     blk = BLOCK if surface else max(16, min(BLOCK, WORK_BYTES // (16 * rows)))
     work = np.empty((2 * rows + 4, blk))
-    Yr, Yi = work[:rows], work[rows : 2 * rows]  # row i + 1: scaled amplitude of mass i
-    Gr, Gi, S, H = work[2 * rows], work[2 * rows + 1], work[2 * rows + 2], work[2 * rows + 3]
+    wf = work.reshape(work.size)
+    g = 2 * rows  # rows g, g + 1: G; g + 2: |prod zt|^2; g + 3: |H| of the surface
+    w2 = np.empty(nf)  # shared by every design
+    for j in range(nf):
+        w2[j] = w[j] * w[j]
+    src = np.empty(cols, np.int64)  # column c of out comes from work row src[c] / blk
+    for c in range(cols):
+        r = c // 2 + 1 + (c % 2) * rows  # every mass, complex
+        if surface and magnitude:
+            r = g + 3
+        elif surface:
+            r = c * rows
+        elif magnitude:
+            r = c + 1
+        src[c] = r * blk
     c0 = 1.0 if power == 0 else 0.0  # (j w)^power = c0 - c2 w^2 + j c1 w, without branches
     c1 = 1.0 if power == 1 else 0.0
     c2 = 1.0 if power == 2 else 0.0
+    odd = n % 2  # then the descent starts with a link that changes nothing (k = b = m = 0)
+    top = n - 1 + odd
     for d in range(d0, d1):
         md, kd, td = m[d], kinv[d], tau[d]
         o = out[d].reshape(nf * cols)
-        mtop = md[n - 1]
         bad = 0
         for j0 in range(0, nf, blk):
             nb_ = min(blk, nf - j0)
             wb = w[j0 : j0 + nb_]
-            yr0, yi0 = Yr[rows - 1], Yi[rows - 1]
+            w2b = w2[j0 : j0 + nb_]
+            u = (top + 1) % 3 if surface else top + 1
+            mtop = md[n - 1]
             for jj in range(nb_):
-                wj = wb[jj]
-                yr0[jj] = 1.0
-                yi0[jj] = 0.0
-                Gr[jj] = wj * wj * mtop
-                Gi[jj] = 0.0
-                S[jj] = 1.0
-            for i in range(n - 1, -1, -1):  # march down, vectorised over the block
-                ki = kd[i]
-                ti = td[i]
-                mb = md[i - 1] if i > 0 else 0.0
-                if surface:  # in place (one array per role: LLVM's overlap checks pass)
-                    for jj in range(nb_):
-                        wj = wb[jj]
-                        zi = wj * ti
-                        yr = yr0[jj]
-                        yi = yi0[jj]
-                        gr = Gr[jj]
-                        gi = Gi[jj]
-                        nyr = yr - zi * yi - ki * gr
-                        nyi = yi + zi * yr - ki * gi
-                        yr0[jj] = nyr
-                        yi0[jj] = nyi
-                        s = wj * wj * mb
-                        Gr[jj] = gr - zi * gi + s * nyr
-                        Gi[jj] = gi + zi * gr + s * nyi
-                        S[jj] *= 1.0 + zi * zi  # |prod zt_i|^2, real
-                    continue
-                yru, yiu, yrd, yid = Yr[i + 1], Yi[i + 1], Yr[i], Yi[i]
+                work[u, jj] = 1.0
+                work[rows + u, jj] = 0.0
+                work[g, jj] = w2b[jj] * mtop
+                work[g + 1, jj] = 0.0
+                work[g + 2, jj] = 1.0
+            for i in range(top, 0, -2):  # links i, i - 1 (masses i - 1, i - 2 below them)
+                ka = kd[i] if i < n else 0.0
+                ta = td[i] if i < n else 0.0
+                ma = md[i - 1] if i < n else 0.0
+                kb = kd[i - 1]
+                tb = td[i - 1]
+                mb = md[i - 2] if i > 1 else 0.0
+                ru, ra, rb = (i + 1) % 3, i % 3, (i - 1) % 3  # the surface: three rows in turn
+                if not surface:
+                    ru, ra, rb = i + 1, i, i - 1
                 for jj in range(nb_):
                     wj = wb[jj]
-                    zi = wj * ti
-                    yr = yru[jj]
-                    yi = yiu[jj]
-                    gr = Gr[jj]
-                    gi = Gi[jj]
-                    nyr = yr - zi * yi - ki * gr
-                    nyi = yi + zi * yr - ki * gi
-                    yrd[jj] = nyr
-                    yid[jj] = nyi
-                    s = wj * wj * mb
-                    Gr[jj] = gr - zi * gi + s * nyr
-                    Gi[jj] = gi + zi * gr + s * nyi
-            yr0, yi0 = Yr[0], Yi[0]
-            for jj in range(nb_):  # the base in range? (False for inf and NaN too)
-                yr = yr0[jj]
-                yi = yi0[jj]
-                q = yr * yr + yi * yi
-                a = abs(yr) + abs(yi) + abs(Gr[jj]) + abs(Gi[jj])
-                bad += not ((a < BIG) & (q > TINY))
+                    w2j = w2b[jj]
+                    yr = work[ru, jj]
+                    yi = work[rows + ru, jj]
+                    gr = work[g, jj]
+                    gi = work[g + 1, jj]
+                    z = wj * ta
+                    nyr = yr - z * yi - ka * gr
+                    nyi = yi + z * yr - ka * gi
+                    s = w2j * ma
+                    gr, gi = gr - z * gi + s * nyr, gi + z * gr + s * nyi
+                    sp = work[g + 2, jj] * (1.0 + z * z)
+                    work[ra, jj] = nyr
+                    work[rows + ra, jj] = nyi
+                    z = wj * tb
+                    yr = nyr - z * nyi - kb * gr
+                    yi = nyi + z * nyr - kb * gi
+                    s = w2j * mb
+                    work[g, jj] = gr - z * gi + s * yr
+                    work[g + 1, jj] = gi + z * gr + s * yi
+                    work[g + 2, jj] = sp * (1.0 + z * z)  # |prod zt_i|^2, real
+                    work[rb, jj] = yr
+                    work[rows + rb, jj] = yi
             if surface and magnitude:  # |H|^2 = |(j w)^p|^2 prod(1 + zi^2) / |Yt_base|^2
                 for jj in range(nb_):
-                    wj = wb[jj]
-                    yr = yr0[jj]
-                    yi = yi0[jj]
-                    w2 = wj * wj
-                    h2 = (c0 + c1 * w2 + c2 * (w2 * w2)) * S[jj] / (yr * yr + yi * yi)
-                    H[jj] = math.sqrt(h2)
-                    bad += not ((S[jj] < BIG) & (h2 < BIG))
-                if stream:
-                    for jj in range(nb_):
-                        _stream(o, j0 + jj, H[jj])
-                else:
-                    for jj in range(nb_):
-                        o[j0 + jj] = H[jj]
+                    yr = work[0, jj]
+                    yi = work[rows, jj]
+                    w2j = w2b[jj]
+                    q = yr * yr + yi * yi
+                    a = abs(yr) + abs(yi) + abs(work[g, jj]) + abs(work[g + 1, jj])
+                    sp = work[g + 2, jj]
+                    h2 = (c0 + c1 * w2j + c2 * (w2j * w2j)) * sp / q
+                    work[g + 3, jj] = math.sqrt(h2)
+                    bad += not ((a < BIG) & (q > TINY) & (sp < BIG) & (h2 < BIG))
+                _write(o, wf, src, cols, j0, nb_, stream)
                 continue
             for jj in range(nb_):  # P = (j w)^power / Yt_base, in place of the base's row
                 wj = wb[jj]
-                yr = yr0[jj]
-                yi = yi0[jj]
-                inv = 1.0 / (yr * yr + yi * yi)
-                cr = c0 - c2 * (wj * wj)
+                yr = work[0, jj]
+                yi = work[rows, jj]
+                q = yr * yr + yi * yi
+                a = abs(yr) + abs(yi) + abs(work[g, jj]) + abs(work[g + 1, jj])
+                bad += not ((a < BIG) & (q > TINY))  # the base in range (False for inf, NaN)
+                inv = 1.0 / q
+                cr = c0 - c2 * w2b[jj]
                 ci = c1 * wj
-                yr0[jj] = (cr * yr + ci * yi) * inv
-                yi0[jj] = (ci * yr - cr * yi) * inv
-            for i in range(n):  # P times zt_0 .. zt_i; row i + 1 becomes H_i = P Yt_i
-                ti = td[i]
-                for jj in range(nb_):
-                    zi = wb[jj] * ti
-                    pr = yr0[jj]
-                    pi = yi0[jj]
-                    yr0[jj] = pr - pi * zi
-                    yi0[jj] = pi + pr * zi
-                if not surface:
-                    yrh, yih = Yr[i + 1], Yi[i + 1]
+                work[0, jj] = (cr * yr + ci * yi) * inv
+                work[rows, jj] = (ci * yr - cr * yi) * inv
+            # P times zt_0 .. zt_i, two links per pass (odd n: first a link that changes
+            # nothing, its H into the spare row n + 1); row i + 1 becomes H_i = P Yt_i
+            for i in range(-odd, n, 2):
+                ta = td[i] if i >= 0 else 0.0
+                tb = td[i + 1]
+                if surface:
                     for jj in range(nb_):
-                        pr = yr0[jj]
-                        pi = yi0[jj]
-                        qr = yrh[jj]
-                        qi = yih[jj]
-                        hr = pr * qr - pi * qi
-                        hi = pr * qi + pi * qr
-                        yrh[jj] = hr
-                        yih[jj] = hi
-                    if magnitude:
-                        for jj in range(nb_):
-                            yrh[jj] = math.sqrt(yrh[jj] * yrh[jj] + yih[jj] * yih[jj])
-            for jj in range(nb_):  # the product at the top in range? (False for inf, NaN)
-                bad += not (abs(yr0[jj]) + abs(yi0[jj]) < BIG)
-            # contiguous writes: out[d, j, :] for j in the block (the state is transposed here)
-            if not stream:  # through the cache (a fresh output: its pages were just zeroed there)
+                        wj = wb[jj]
+                        pr = work[0, jj]
+                        pi = work[rows, jj]
+                        z = wj * ta
+                        pr, pi = pr - pi * z, pi + pr * z
+                        z = wj * tb
+                        pr, pi = pr - pi * z, pi + pr * z
+                        work[0, jj] = pr
+                        work[rows, jj] = pi
+                        bad += not (abs(pr) + abs(pi) < BIG)
+                    continue
+                ra = i + 1 if i >= 0 else n + 1
+                rb = i + 2
                 for jj in range(nb_):
-                    k = cols * (j0 + jj)
-                    if surface:
-                        o[k] = yr0[jj]
-                        o[k + 1] = yi0[jj]
-                    elif magnitude:
-                        for i in range(n):
-                            o[k + i] = Yr[i + 1, jj]
-                    else:
-                        for i in range(n):
-                            o[k + 2 * i] = Yr[i + 1, jj]
-                            o[k + 2 * i + 1] = Yi[i + 1, jj]
-            elif surface:  # complex: one aligned 16-byte store per value
-                for jj in range(nb_):
-                    _stream2(o, 2 * (j0 + jj), yr0[jj], yi0[jj])
-            elif magnitude:
-                for jj in range(nb_):
-                    for i in range(n):
-                        _stream(o, n * (j0 + jj) + i, Yr[i + 1, jj])
-            else:
-                for jj in range(nb_):
-                    k = 2 * n * (j0 + jj)
-                    for i in range(n):
-                        _stream2(o, k + 2 * i, Yr[i + 1, jj], Yi[i + 1, jj])
+                    wj = wb[jj]
+                    pr = work[0, jj]
+                    pi = work[rows, jj]
+                    z = wj * ta
+                    pr, pi = pr - pi * z, pi + pr * z
+                    qr = work[ra, jj]
+                    qi = work[rows + ra, jj]
+                    work[ra, jj] = pr * qr - pi * qi
+                    work[rows + ra, jj] = pr * qi + pi * qr
+                    z = wj * tb
+                    pr, pi = pr - pi * z, pi + pr * z
+                    qr = work[rb, jj]
+                    qi = work[rows + rb, jj]
+                    work[rb, jj] = pr * qr - pi * qi
+                    work[rows + rb, jj] = pr * qi + pi * qr
+                    work[0, jj] = pr
+                    work[rows, jj] = pi
+                    bad += not (abs(pr) + abs(pi) < BIG)  # the product in range
+            if magnitude:
+                for r in range(1, n + 1):
+                    for jj in range(nb_):
+                        hr = work[r, jj]
+                        hi = work[rows + r, jj]
+                        work[r, jj] = math.sqrt(hr * hr + hi * hi)
+            _write(o, wf, src, cols, j0, nb_, stream)
         if bad:  # rare: the caller recomputes this design with response_scaled
             flags[d] = 1
     if stream:
