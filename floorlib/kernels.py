@@ -27,7 +27,8 @@ pass over a block takes two links of the chain, so the state of a frequency stay
 between them and the rows are read and written half as often (an odd chain starts with a link
 that changes nothing: ``k = b = m = 0`` is exactly the identity). The block is written to the
 output contiguously, one frequency's values after the other. Into a large reused ``out=`` with
-non-temporal stores (``movnti``, whole lines in order): one memory write per cache line, not a
+non-temporal stores (``movntpd`` per complex value, ``movnti`` per real one; whole lines in
+order): one memory write per cache line, not a
 read for ownership and a write, as ``np.copyto`` writes. A fresh output is written through the
 cache: its page faults have just zeroed those lines there (non-temporal stores measured slower).
 
@@ -120,6 +121,43 @@ def _stream(typingctx, arr, index, value):
 
 
 @intrinsic
+def _stream2(typingctx, arr, index, re, im):
+    """``arr[index:index + 2] = re, im`` as one non-temporal 16-byte store (``movntpd``); the
+    address must be 16-byte aligned."""
+    sig = types.void(arr, index, re, im)
+
+    def codegen(context, builder, signature, args):
+        a, i, x, y = args
+        data = context.make_array(signature.args[0])(context, builder, a).data
+        vt = ir.VectorType(ir.DoubleType(), 2)
+        v = builder.insert_element(ir.Constant(vt, None), x, ir.Constant(ir.IntType(32), 0))
+        v = builder.insert_element(v, y, ir.Constant(ir.IntType(32), 1))
+        store = builder.store(v, builder.bitcast(builder.gep(data, [i]), vt.as_pointer()), 16)
+        one = ir.Constant(ir.IntType(32), 1)
+        store.set_metadata("nontemporal", builder.module.add_metadata([one]))
+        return context.get_dummy_value()
+
+    return sig, codegen
+
+
+@intrinsic
+def _put2(typingctx, arr, index, re, im):
+    """``arr[index:index + 2] = re, im`` as one 16-byte store, without the wrap-around."""
+    sig = types.void(arr, index, re, im)
+
+    def codegen(context, builder, signature, args):
+        a, i, x, y = args
+        data = context.make_array(signature.args[0])(context, builder, a).data
+        vt = ir.VectorType(ir.DoubleType(), 2)
+        v = builder.insert_element(ir.Constant(vt, None), x, ir.Constant(ir.IntType(32), 0))
+        v = builder.insert_element(v, y, ir.Constant(ir.IntType(32), 1))
+        builder.store(v, builder.bitcast(builder.gep(data, [i]), vt.as_pointer()), 8)
+        return context.get_dummy_value()
+
+    return sig, codegen
+
+
+@intrinsic
 def _put(typingctx, arr, index, value):
     """``arr[index] = value`` (1-D float64), without the negative-index wrap-around."""
     sig = types.void(arr, index, value)
@@ -164,10 +202,22 @@ def _fence(typingctx):
 
 
 @nb.njit(cache=True, nogil=True)
-def _write(o, wf, src, cols, j0, nb_, stream):
+def _write(o, wf, src, cols, pairs, j0, nb_, stream):
     """Frequencies ``j0 .. j0 + nb_`` of ``o`` (``cols`` values each, contiguous) from the work
-    rows: value ``c`` of frequency ``j0 + jj`` is ``wf[src[c] + jj]``; non-temporal stores
-    (``movnti``: whole lines, in order) when ``stream``."""
+    rows: value ``c`` of frequency ``j0 + jj`` is ``wf[src[c] + jj]``. ``pairs``: complex
+    values, one 16-byte store each (non-temporal ``movntpd`` when ``stream``: ``o`` 16-byte
+    aligned); else one 8-byte store per value (``movnti``)."""
+    if pairs:
+        for jj in range(nb_):
+            k = cols * (j0 + jj)
+            for c in range(0, cols, 2):
+                x = _get(wf, src[c] + jj)
+                y = _get(wf, src[c + 1] + jj)
+                if stream:
+                    _stream2(o, k + c, x, y)
+                else:
+                    _put2(o, k + c, x, y)
+        return
     for jj in range(nb_):
         k = cols * (j0 + jj)
         for c in range(cols):
@@ -187,8 +237,9 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
     serves every output: ``mode`` 0 every mass, complex (``columns = 2 n``: the complex128
     output viewed as float64), 1 every mass, magnitude (``n``), 2 the surface, complex (2),
     3 the surface, magnitude (1). ``stream``: non-temporal stores, for a large ``out`` the
-    caller reuses; else through the cache (a fresh output's pages were just zeroed there by
-    the page faults).
+    caller reuses (then a complex ``out`` must be 16-byte aligned, as numpy allocates it:
+    one aligned 16-byte store per value); else through the cache (a fresh output's pages
+    were just zeroed there by the page faults).
     ``flags[d] = 1`` where a frequency left the safe range: :func:`response_scaled` redoes it.
 
     Per design, per block of frequencies, the state of every frequency lives in work rows
@@ -211,6 +262,7 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
     w2 = np.empty(nf)  # shared by every design
     for j in range(nf):
         w2[j] = w[j] * w[j]
+    pairs = not magnitude  # complex values
     src = np.empty(cols, np.int64)  # column c of out comes from work row src[c] / blk
     for c in range(cols):
         r = c // 2 + 1 + (c % 2) * rows  # every mass, complex
@@ -287,7 +339,7 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
                     h2 = (c0 + c1 * w2j + c2 * (w2j * w2j)) * sp / q
                     work[g + 3, jj] = math.sqrt(h2)
                     bad += not ((a < BIG) & (q > TINY) & (sp < BIG) & (h2 < BIG))
-                _write(o, wf, src, cols, j0, nb_, stream)
+                _write(o, wf, src, cols, pairs, j0, nb_, stream)
                 continue
             for jj in range(nb_):  # P = (j w)^power / Yt_base, in place of the base's row
                 wj = wb[jj]
@@ -346,7 +398,7 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
                         hr = work[r, jj]
                         hi = work[rows + r, jj]
                         work[r, jj] = math.sqrt(hr * hr + hi * hi)
-            _write(o, wf, src, cols, j0, nb_, stream)
+            _write(o, wf, src, cols, pairs, j0, nb_, stream)
         if bad:  # rare: the caller recomputes this design with response_scaled
             flags[d] = 1
     if stream:

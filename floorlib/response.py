@@ -153,7 +153,7 @@ def transmissibility(
     shape = floor.shape + ((f.size,) if surface else (f.size, floor.n))
     given = out is not None
     out = _check_out(out, shape, magnitude)
-    aligned = out.ctypes.data % 8 == 0  # the kernel stores 8-byte values, naturally aligned
+    aligned = out.ctypes.data % 16 == 0  # the kernel's complex stores are aligned 16-byte ones
     view = out.reshape(int(np.prod(floor.shape)), f.size, 1 if surface else floor.n)  # C order
     power = _QUANTITY_POWER[quantity]
     if kern is not None:

@@ -166,18 +166,16 @@ def test_one_compiled_signature_serves_every_output():
 
 @pytest.mark.parametrize("engine", ENGINES)
 @pytest.mark.parametrize("designs", [7, 700])  # 700 x 333 x 4 x 16 B: above STREAM_BYTES
-@pytest.mark.parametrize("offset", [1, 8])
-def test_unaligned_complex_out_gets_the_same_values(engine, designs, offset):
-    # the compiled kernel stores naturally aligned 8-byte values: an out= array 8 bytes off
-    # 16-byte alignment (legal for numpy) is written directly, one off by a byte goes through
-    # the buffered path; both get the same values, bit for bit
+def test_unaligned_complex_out_is_filled_through_a_buffer(engine, designs):
+    # the compiled kernel writes complex values as aligned 16-byte stores; an out= array 8 bytes
+    # off that alignment (legal for numpy) goes through the buffered path and gets the same
+    # values, bit for bit
     floor = fl.paper_floor(variant=2, Era=np.linspace(4, 20, designs), mp=250.0)
     f = np.linspace(1.0, 100.0, 333)
     want = fl.transmissibility(floor, f, engine=engine)
-    raw = np.empty(16 * want.size + 16, np.uint8)
-    start = (-raw.ctypes.data) % 16 + offset
-    out = raw[start : start + 16 * want.size].view(np.complex128).reshape(want.shape)
-    assert out.ctypes.data % 16 == offset and out.flags.aligned == (offset == 8)
+    raw = np.empty(2 * want.size + 1)
+    out = raw[1:].view(np.complex128).reshape(want.shape)
+    assert out.ctypes.data % 16 == 8
     assert fl.transmissibility(floor, f, out=out, engine=engine) is out
     np.testing.assert_array_equal(out, want)
     aligned = np.empty(want.shape, complex)  # and an aligned reused out= (streamed when large)
