@@ -201,33 +201,6 @@ def _fence(typingctx):
 # --- the response -------------------------------------------------------------------------------
 
 
-@nb.njit(cache=True, nogil=True)
-def _write(o, wf, src, cols, pairs, j0, nb_, stream):
-    """Frequencies ``j0 .. j0 + nb_`` of ``o`` (``cols`` values each, contiguous) from the work
-    rows: value ``c`` of frequency ``j0 + jj`` is ``wf[src[c] + jj]``. ``pairs``: complex
-    values, one 16-byte store each (non-temporal ``movntpd`` when ``stream``: ``o`` 16-byte
-    aligned); else one 8-byte store per value (``movnti``)."""
-    if pairs:
-        for jj in range(nb_):
-            k = cols * (j0 + jj)
-            for c in range(0, cols, 2):
-                x = _get(wf, src[c] + jj)
-                y = _get(wf, src[c + 1] + jj)
-                if stream:
-                    _stream2(o, k + c, x, y)
-                else:
-                    _put2(o, k + c, x, y)
-        return
-    for jj in range(nb_):
-        k = cols * (j0 + jj)
-        for c in range(cols):
-            v = _get(wf, src[c] + jj)
-            if stream:
-                _stream(o, k + c, v)
-            else:
-                _put(o, k + c, v)
-
-
 @nb.njit(cache=True, nogil=True, error_model="numpy")
 def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
     """Fill ``out[d0:d1]`` with ``(j w)^power Y_i / Y_0`` of designs ``d0:d1``, or its magnitude.
@@ -339,66 +312,84 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
                     h2 = (c0 + c1 * w2j + c2 * (w2j * w2j)) * sp / q
                     work[g + 3, jj] = math.sqrt(h2)
                     bad += not ((a < BIG) & (q > TINY) & (sp < BIG) & (h2 < BIG))
-                _write(o, wf, src, cols, pairs, j0, nb_, stream)
-                continue
-            for jj in range(nb_):  # P = (j w)^power / Yt_base, in place of the base's row
-                wj = wb[jj]
-                yr = work[0, jj]
-                yi = work[rows, jj]
-                q = yr * yr + yi * yi
-                a = abs(yr) + abs(yi) + abs(work[g, jj]) + abs(work[g + 1, jj])
-                bad += not ((a < BIG) & (q > TINY))  # the base in range (False for inf, NaN)
-                inv = 1.0 / q
-                cr = c0 - c2 * w2b[jj]
-                ci = c1 * wj
-                work[0, jj] = (cr * yr + ci * yi) * inv
-                work[rows, jj] = (ci * yr - cr * yi) * inv
-            # P times zt_0 .. zt_i, two links per pass (odd n: first a link that changes
-            # nothing, its H into the spare row n + 1); row i + 1 becomes H_i = P Yt_i
-            for i in range(-odd, n, 2):
-                ta = td[i] if i >= 0 else 0.0
-                tb = td[i + 1]
-                if surface:
+            else:
+                for jj in range(nb_):  # P = (j w)^power / Yt_base, in place of the base's row
+                    wj = wb[jj]
+                    yr = work[0, jj]
+                    yi = work[rows, jj]
+                    q = yr * yr + yi * yi
+                    a = abs(yr) + abs(yi) + abs(work[g, jj]) + abs(work[g + 1, jj])
+                    bad += not ((a < BIG) & (q > TINY))  # the base in range (False for inf, NaN)
+                    inv = 1.0 / q
+                    cr = c0 - c2 * w2b[jj]
+                    ci = c1 * wj
+                    work[0, jj] = (cr * yr + ci * yi) * inv
+                    work[rows, jj] = (ci * yr - cr * yi) * inv
+                # P times zt_0 .. zt_i, two links per pass (odd n: first a link that changes
+                # nothing, its H into the spare row n + 1); row i + 1 becomes H_i = P Yt_i
+                for i in range(-odd, n, 2):
+                    ta = td[i] if i >= 0 else 0.0
+                    tb = td[i + 1]
+                    if surface:
+                        for jj in range(nb_):
+                            wj = wb[jj]
+                            pr = work[0, jj]
+                            pi = work[rows, jj]
+                            z = wj * ta
+                            pr, pi = pr - pi * z, pi + pr * z
+                            z = wj * tb
+                            pr, pi = pr - pi * z, pi + pr * z
+                            work[0, jj] = pr
+                            work[rows, jj] = pi
+                            bad += not (abs(pr) + abs(pi) < BIG)
+                        continue
+                    ra = i + 1 if i >= 0 else n + 1
+                    rb = i + 2
                     for jj in range(nb_):
                         wj = wb[jj]
                         pr = work[0, jj]
                         pi = work[rows, jj]
                         z = wj * ta
                         pr, pi = pr - pi * z, pi + pr * z
+                        qr = work[ra, jj]
+                        qi = work[rows + ra, jj]
+                        work[ra, jj] = pr * qr - pi * qi
+                        work[rows + ra, jj] = pr * qi + pi * qr
                         z = wj * tb
                         pr, pi = pr - pi * z, pi + pr * z
+                        qr = work[rb, jj]
+                        qi = work[rows + rb, jj]
+                        work[rb, jj] = pr * qr - pi * qi
+                        work[rows + rb, jj] = pr * qi + pi * qr
                         work[0, jj] = pr
                         work[rows, jj] = pi
-                        bad += not (abs(pr) + abs(pi) < BIG)
-                    continue
-                ra = i + 1 if i >= 0 else n + 1
-                rb = i + 2
+                        bad += not (abs(pr) + abs(pi) < BIG)  # the product in range
+                if magnitude:
+                    for r in range(1, n + 1):
+                        for jj in range(nb_):
+                            hr = work[r, jj]
+                            hi = work[rows + r, jj]
+                            work[r, jj] = math.sqrt(hr * hr + hi * hi)
+            # contiguous writes: out[d, j, :] for j in the block (the state is transposed here)
+            if pairs:  # complex: one 16-byte store per value (aligned when streamed: movntpd)
                 for jj in range(nb_):
-                    wj = wb[jj]
-                    pr = work[0, jj]
-                    pi = work[rows, jj]
-                    z = wj * ta
-                    pr, pi = pr - pi * z, pi + pr * z
-                    qr = work[ra, jj]
-                    qi = work[rows + ra, jj]
-                    work[ra, jj] = pr * qr - pi * qi
-                    work[rows + ra, jj] = pr * qi + pi * qr
-                    z = wj * tb
-                    pr, pi = pr - pi * z, pi + pr * z
-                    qr = work[rb, jj]
-                    qi = work[rows + rb, jj]
-                    work[rb, jj] = pr * qr - pi * qi
-                    work[rows + rb, jj] = pr * qi + pi * qr
-                    work[0, jj] = pr
-                    work[rows, jj] = pi
-                    bad += not (abs(pr) + abs(pi) < BIG)  # the product in range
-            if magnitude:
-                for r in range(1, n + 1):
-                    for jj in range(nb_):
-                        hr = work[r, jj]
-                        hi = work[rows + r, jj]
-                        work[r, jj] = math.sqrt(hr * hr + hi * hi)
-            _write(o, wf, src, cols, pairs, j0, nb_, stream)
+                    k = cols * (j0 + jj)
+                    for c in range(0, cols, 2):
+                        x = _get(wf, src[c] + jj)
+                        y = _get(wf, src[c + 1] + jj)
+                        if stream:
+                            _stream2(o, k + c, x, y)
+                        else:
+                            _put2(o, k + c, x, y)
+            else:
+                for jj in range(nb_):
+                    k = cols * (j0 + jj)
+                    for c in range(cols):
+                        v = _get(wf, src[c] + jj)
+                        if stream:
+                            _stream(o, k + c, v)
+                        else:
+                            _put(o, k + c, v)
         if bad:  # rare: the caller recomputes this design with response_scaled
             flags[d] = 1
     if stream:
