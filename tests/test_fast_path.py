@@ -378,8 +378,9 @@ def test_benchmark_runs_and_reports_at_tiny_size():
     t = perf.targets(2, 2, 20, repeats=1, resonance_designs=9, startup=False)
     assert t["equal_to_baseline"]["bitwise"]
     lines = benchmark.report_targets(t)
-    assert len(lines) == len(t["targets"]) + 2
-    assert all(("holds" in line) or ("MISSED" in line) for line in lines[1:-1])
+    assert len(lines) == len(t["targets"]) + 3
+    assert "compute only" in lines[-2]
+    assert all(("holds" in line) or ("MISSED" in line) for line in lines[1:-2])
 
 
 @needs_numba

@@ -113,6 +113,15 @@ def report_targets(t: dict) -> list[str]:
             f"  target {key:34s} {v['ratio']:10.4g} {op} {v['limit']:<6g} "
             f"{'holds' if v['holds'] else 'MISSED'}  ({v['what']})"
         )
+    c = t["compute_only"]
+    ns = c["ns_per_frequency"]
+    lines.append(
+        f"  target 1, arithmetic vs memory (ns per design-frequency per thread): all masses "
+        f"compute only {ns['compute_only']:.2f}, copyto {ns['copyto']:.2f}, into out= "
+        f"{ns['out']:.2f} (compute only / copyto {c['full_over_copyto']:.2f}); surface |H| "
+        f"compute only {ns['surface_compute_only']:.2f}, copyto {ns['surface_copyto']:.2f}, "
+        f"into out= {ns['surface']:.2f} ({c['surface_over_copyto']:.2f})"
+    )
     s = t["speedups"]
     lines.append(
         f"  speed-up over today's kernels: out= {s['out']:.2f}x, fresh output {s['fresh']:.2f}x, "

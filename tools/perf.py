@@ -487,6 +487,18 @@ def targets(
             what=f"today's fl.resonance / new, {side * side} designs",
         ),
     }
+    per = int(np.prod(grid.shape)) * nf / kernels.threads()  # frequencies per thread
+    res["compute_only"] = {
+        "what": "the response kernel into a small cache-resident output (no memory traffic), "
+        "same threads, beside np.copyto of the real output; ns per design-frequency per thread",
+        "full_over_copyto": sec["compute_only"] / sec["copyto"],
+        "surface_over_copyto": sec["surface_compute_only"] / sec["surface_copyto"],
+        "ns_per_frequency": {
+            k: 1e9 * sec[k] / per
+            for k in ("compute_only", "copyto", "out", "surface_compute_only", "surface_copyto")
+            + ("surface",)
+        },
+    }
     res["speedups"] = {
         "out": sec["baseline_out"] / sec["out"],
         "fresh": sec["baseline_fresh"] / sec["fresh"],
@@ -527,8 +539,39 @@ def targets(
     return res
 
 
+def _compute_only(grid: Floor, f: np.ndarray, mode: int):
+    """The response kernel over every design of ``grid``, each thread into its own small output
+    (a few designs, at most 256 KiB: it stays in the L2 cache), so no memory traffic: what the
+    arithmetic alone costs, to set beside ``np.copyto`` of the real output."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    from floorlib.response import _QUANTITY_POWER, _flat_chain
+
+    m, kinv, tau = _flat_chain(grid)
+    w = 2 * np.pi * f
+    cols = (2 if mode & 2 else 2 * grid.n) // (2 if mode & 1 else 1)
+    chunk = max(1, (1 << 18) // (8 * f.size * cols))
+    nt = kernels.threads()
+    edges = [m.shape[0] * t // nt for t in range(nt + 1)]
+    power = _QUANTITY_POWER["displacement"]
+
+    def part(t):
+        buf = np.empty((chunk, f.size, cols))
+        flags = np.zeros(chunk, np.uint8)
+        for d0 in range(edges[t], edges[t + 1], chunk):
+            d1 = min(d0 + chunk, edges[t + 1])
+            s = slice(d0, d1)
+            kernels.response(
+                m[s], kinv[s], tau[s], w, power, mode, buf[: d1 - d0], flags, False, 0, d1 - d0
+            )
+
+    with ThreadPoolExecutor(nt) as pool:
+        list(pool.map(part, range(nt)))
+
+
 def _into_out(base, grid, f, repeats):
-    """Target 1 into reused arrays: floorlib, today's kernels and np.copyto, interleaved."""
+    """Target 1 into reused arrays: floorlib, today's kernels and np.copyto, interleaved; and
+    the kernel's arithmetic alone (a cache-resident output, same threads) beside each copyto."""
     nf = f.size
     shape = grid.shape + (nf, grid.n)
     out = np.empty(shape, complex)
@@ -536,16 +579,19 @@ def _into_out(base, grid, f, repeats):
     gain = np.empty(grid.shape + (nf,))
     gsrc = np.ones(grid.shape + (nf,))
     copy = lambda a, b: np.copyto(a, b)  # noqa: E731
+    _compute_only(_subset(grid, 2), f[:3], 0)  # compiled or loaded before timing
     t = _side_by_side(
         {
             "copyto": lambda: _threaded(copy, out, src),
             "out": lambda: transmissibility(grid, f, out=out),
             "baseline_out": lambda: base.transmissibility(grid, f, out=out),
+            "compute_only": lambda: _compute_only(grid, f, 0),
             "surface_copyto": lambda: _threaded(copy, gain, gsrc),
             "surface": lambda: transmissibility(
                 grid, f, output="surface", magnitude=True, out=gain
             ),
             "baseline_surface": lambda: base.transmissibility(grid, f, "surface", True, out=gain),
+            "surface_compute_only": lambda: _compute_only(grid, f, 3),
         },
         repeats,
     )
