@@ -173,8 +173,8 @@ def _put(typingctx, arr, index, value):
 
 @intrinsic
 def _get(typingctx, arr, index):
-    """``arr[index]`` (1-D float64), without the negative-index wrap-around."""
-    sig = types.float64(arr, index)
+    """``arr[index]`` (1-D), without the negative-index wrap-around."""
+    sig = arr.dtype(arr, index)
 
     def codegen(context, builder, signature, args):
         a, i = args
@@ -375,17 +375,25 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
                 for jj in range(nb_):
                     k = cols * (j0 + jj)
                     for c in range(0, cols, 2):
-                        x = _get(wf, src[c] + jj)
-                        y = _get(wf, src[c + 1] + jj)
+                        x = _get(wf, _get(src, c) + jj)
+                        y = _get(wf, _get(src, c + 1) + jj)
                         if stream:
                             _stream2(o, k + c, x, y)
                         else:
                             _put2(o, k + c, x, y)
+            elif cols == 1:  # the surface's magnitude: a plain copy (vectorised unless streamed)
+                s0 = src[0]
+                for jj in range(nb_):
+                    v = _get(wf, s0 + jj)
+                    if stream:
+                        _stream(o, j0 + jj, v)
+                    else:
+                        _put(o, j0 + jj, v)
             else:
                 for jj in range(nb_):
                     k = cols * (j0 + jj)
                     for c in range(cols):
-                        v = _get(wf, src[c] + jj)
+                        v = _get(wf, _get(src, c) + jj)
                         if stream:
                             _stream(o, k + c, v)
                         else:
