@@ -232,9 +232,6 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
     work = np.empty((2 * rows + 4, blk))
     wf = work.reshape(work.size)
     g = 2 * rows  # rows g, g + 1: G; g + 2: |prod zt|^2; g + 3: |H| of the surface
-    w2 = np.empty(nf)  # shared by every design
-    for j in range(nf):
-        w2[j] = w[j] * w[j]
     pairs = not magnitude  # complex values
     src = np.empty(cols, np.int64)  # column c of out comes from work row src[c] / blk
     for c in range(cols):
@@ -258,13 +255,12 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
         for j0 in range(0, nf, blk):
             nb_ = min(blk, nf - j0)
             wb = w[j0 : j0 + nb_]
-            w2b = w2[j0 : j0 + nb_]
             u = (top + 1) % 3 if surface else top + 1
             mtop = md[n - 1]
             for jj in range(nb_):
                 work[u, jj] = 1.0
                 work[rows + u, jj] = 0.0
-                work[g, jj] = w2b[jj] * mtop
+                work[g, jj] = wb[jj] * wb[jj] * mtop
                 work[g + 1, jj] = 0.0
                 work[g + 2, jj] = 1.0
             for i in range(top, 0, -2):  # links i, i - 1 (masses i - 1, i - 2 below them)
@@ -279,7 +275,7 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
                     ru, ra, rb = i + 1, i, i - 1
                 for jj in range(nb_):
                     wj = wb[jj]
-                    w2j = w2b[jj]
+                    w2j = wj * wj
                     yr = work[ru, jj]
                     yi = work[rows + ru, jj]
                     gr = work[g, jj]
@@ -305,7 +301,8 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
                 for jj in range(nb_):
                     yr = work[0, jj]
                     yi = work[rows, jj]
-                    w2j = w2b[jj]
+                    wj = wb[jj]
+                    w2j = wj * wj
                     q = yr * yr + yi * yi
                     a = abs(yr) + abs(yi) + abs(work[g, jj]) + abs(work[g + 1, jj])
                     sp = work[g + 2, jj]
@@ -321,7 +318,7 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
                     a = abs(yr) + abs(yi) + abs(work[g, jj]) + abs(work[g + 1, jj])
                     bad += not ((a < BIG) & (q > TINY))  # the base in range (False for inf, NaN)
                     inv = 1.0 / q
-                    cr = c0 - c2 * w2b[jj]
+                    cr = c0 - c2 * (wj * wj)
                     ci = c1 * wj
                     work[0, jj] = (cr * yr + ci * yi) * inv
                     work[rows, jj] = (ci * yr - cr * yi) * inv
