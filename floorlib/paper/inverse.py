@@ -159,9 +159,12 @@ def targets() -> tuple[ClaimTarget, ...]:
 CLAIMS = targets()
 
 
-def _check_x(x) -> np.ndarray:
+def _check_x(x, batch: bool = False) -> np.ndarray:
+    """``x`` as floats: one point (``len(BOUNDS)`` values) or, with ``batch``, also a stack of
+    points (shape ``(m, len(BOUNDS))``)."""
     x = np.asarray(x, dtype=float)
-    if x.shape != (len(BOUNDS),) or not np.all(np.isfinite(x)):
+    ok = x.shape[-1:] == (len(BOUNDS),) and x.ndim <= (2 if batch else 1)
+    if not ok or not np.all(np.isfinite(x)):
         raise ValueError(f"x = {x!r}: expected {len(BOUNDS)} finite values ({', '.join(NAMES)})")
     return x
 
@@ -200,11 +203,18 @@ def floor_grid(x, variant: int = 2) -> Floor:
     kg/m^2) and the other values of the parameter file. The masses enter through eq. 2 and 4
     (gamma_w = m_beams sp / F, gamma_p = m_plywood / d); the lumping is floorlib's
     (``fl.lumped_mass``, ``fl.lumped_link``, as in ``fl.paper_floor``), without re-reading the
-    parameter file at every step of the fit."""
-    cra, bra, cam, m_beams, m_plywood = _check_x(x)
+    parameter file at every step of the fit.
+
+    ``x`` may also be a stack of parameter points, shape ``(m, 5)``: the grid then has shape
+    ``(m, 2, 2)``, point ``i`` of it equal to ``floor_grid(x[i])`` value for value (the lumping
+    is elementwise arithmetic), so many points cost one call (the fit's finite differences).
+    """
+    x = _check_x(x, batch=True)
     values, variants = _file()
     if variant not in variants:
         raise ValueError(f"variant = {variant!r}: expected one of {sorted(variants)}")
+    lead = x.shape[:-1]
+    cra, bra, cam, m_beams, m_plywood = (x[..., i].reshape(lead + (1, 1)) for i in range(5))
     p = dict(values)
     p.update(
         Cra=cra,
@@ -216,10 +226,13 @@ def floor_grid(x, variant: int = 2) -> Floor:
         mp=np.array(LOAD)[None, :],
     )
     spec = variants[variant]
-    shape = (2, 2)
+    shape = lead + (2, 2)
 
     def stack(items):
-        return np.stack([np.broadcast_to(np.asarray(v, float), shape) for v in items], axis=-1)
+        out = np.empty(shape + (len(items),))
+        for i, v in enumerate(items):
+            out[..., i] = v  # broadcast over the grid (one value for a layer not on the map)
+        return out
 
     links = [lumped_link(element, p) for _, element in spec["links"]]
     return Floor(
@@ -238,18 +251,52 @@ def model_values(x, variant: int = 2) -> np.ndarray:
     The first resonance falls with the load and rises with Era, so the map's extremes (and the
     8-22 Hz region) are its corners; the largest peak is at the sparsest absorbers and the
     heaviest load, and the Era ratio is the larger of the two loads' ratios.
+
+    ``x`` may be a stack of points, shape ``(m, 5)``: the result then has shape ``(m, 6)``,
+    row ``i`` equal to ``model_values(x[i])`` (one ``fl.resonance`` call for all the points:
+    each design's peak search is its own).
     """
     fr, peak = resonance(floor_grid(x, variant), tol=RESONANCE_TOL)
-    ratio = fr[1, :] / fr[0, :]
-    return np.array([fr[0, 0], fr[1, 0], fr[0, 1], fr[1, 1], ratio.max(), peak.max()])
+    ratio = fr[..., 1, :] / fr[..., 0, :]
+    return np.stack(
+        [
+            fr[..., 0, 0],
+            fr[..., 1, 0],
+            fr[..., 0, 1],
+            fr[..., 1, 1],
+            ratio.max(axis=-1),
+            peak.max(axis=(-2, -1)),
+        ],
+        axis=-1,
+    )
 
 
 def residuals(x, claims=None, which=None, variant: int = 2) -> np.ndarray:
-    """Residuals ``(model - target) / tol`` of the claims (all, or the indices ``which``)."""
+    """Residuals ``(model - target) / tol`` of the claims (all, or the indices ``which``).
+
+    For a stack of points ``x`` (shape ``(m, 5)``) one row of residuals per point."""
     claims = CLAIMS if claims is None else claims
     which = range(len(claims)) if which is None else which
     v = model_values(x, variant)
-    return np.array([(v[i] - claims[i].target) / claims[i].tol for i in which])
+    return np.stack([(v[..., i] - claims[i].target) / claims[i].tol for i in which], axis=-1)
+
+
+class _Batched:
+    """The ``workers`` of ``least_squares``: the residuals of all the points of one
+    finite-difference Jacobian in one :func:`residuals` call instead of one call per point.
+
+    ``least_squares`` evaluates the Jacobian's points as ``workers(fun, points)`` and expects
+    ``fun`` at each point. ``fun`` is the fit's residual function, ``point -> residuals(
+    from_unit(clip(point - 1, 0, 1)), claims, which, variant)``, which this computes for the
+    stack: the same values (each point's designs and peak searches are its own), a fraction
+    of the Python overhead (a fit spends most of its time in its Jacobians)."""
+
+    def __init__(self, claims, which, variant):
+        self.claims, self.which, self.variant = claims, which, variant
+
+    def __call__(self, fun, points):
+        x = np.array([from_unit(np.clip(v - 1.0, 0.0, 1.0)) for v in points])
+        return list(residuals(x, self.claims, self.which, self.variant))
 
 
 @dataclass(frozen=True)
@@ -306,6 +353,7 @@ def fit(
             method="trf",
             diff_step=1e-4,
             max_nfev=max_nfev,
+            workers=_Batched(claims, which, variant),
         )
         costs.append(r.cost)
         if best is None or r.cost < best.cost:
@@ -329,13 +377,12 @@ def jacobian(u, claims=None, which=None, variant: int = 2, h: float = 1e-3) -> n
     """d residual / d u in the unit box by central differences of step ``h`` (one-sided at a
     bound): the claims' sensitivity to each parameter per unit of its plausible range."""
     u = _check_x(u)
-    cols = []
-    for i in range(len(BOUNDS)):
-        lo, hi = u.copy(), u.copy()
-        lo[i], hi[i] = max(u[i] - h, 0.0), min(u[i] + h, 1.0)
-        r_hi = residuals(from_unit(hi), claims, which, variant)
-        r_lo = residuals(from_unit(lo), claims, which, variant)
-        cols.append((r_hi - r_lo) / (hi[i] - lo[i]))
+    n = len(BOUNDS)
+    lo, hi = np.tile(u, (n, 1)), np.tile(u, (n, 1))
+    for i in range(n):
+        lo[i, i], hi[i, i] = max(u[i] - h, 0.0), min(u[i] + h, 1.0)
+    r = residuals(np.array([from_unit(v) for v in (*hi, *lo)]), claims, which, variant)
+    cols = [(r[i] - r[n + i]) / (hi[i, i] - lo[i, i]) for i in range(n)]
     return np.array(cols).T
 
 
