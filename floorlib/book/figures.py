@@ -203,34 +203,27 @@ def legend_below(fig, axes=None, ncol: int | None = None, handles=None, labels=N
 # --- readability -------------------------------------------------------------------------------
 
 
-def display_scale(fig, display_px: float = DISPLAY_PX, drawn: bool = False) -> float:
+def display_scale(fig, display_px: float = DISPLAY_PX) -> float:
     """Factor from a font size in the figure [pt] to its size on the book's page [pt].
 
     The notebook saves the figure at ``fig.dpi`` with a tight bounding box; the page shows the
-    image at most ``display_px`` CSS pixels wide (96 px per inch). ``drawn``: the figure was
-    just drawn at ``fig.dpi`` (its PNG was made), so its layout is in place and is measured
-    without drawing it again.
+    image at most ``display_px`` CSS pixels wide (96 px per inch).
     """
     renderer = fig.canvas.get_renderer()
-    if not drawn:
-        fig.canvas.draw()
+    fig.canvas.draw()
     width_in = fig.get_tightbbox(renderer).width + 2 * mpl.rcParams["savefig.pad_inches"]
     return min(fig.dpi, display_px / width_in) / 96.0
 
 
-def readability(
-    fig, min_pt: float = MIN_FONT_PT, display_px: float = DISPLAY_PX, drawn: bool = False
-) -> list:
+def readability(fig, min_pt: float = MIN_FONT_PT, display_px: float = DISPLAY_PX) -> list:
     """The texts of ``fig`` that will show smaller than ``min_pt`` on the book's page.
-
-    ``drawn`` as for :func:`display_scale`.
 
     Returns
     -------
     list of (str, float)
         Each too-small text and its size on the page [pt]; empty when the figure reads well.
     """
-    scale = display_scale(fig, display_px, drawn)
+    scale = display_scale(fig, display_px)
     small = []
     for text in fig.findobj(mpl.text.Text):
         if not text.get_visible() or not text.get_text().strip():
@@ -247,29 +240,19 @@ def glue_figure(key: str, fig, min_pt: float = MIN_FONT_PT) -> None:
     """Glue ``fig`` for the book under ``key`` (myst-nb), then close it.
 
     Raises ``ValueError`` naming the texts that would show smaller than ``min_pt`` on the page:
-    a figure too wide for its fonts, or a font set too small (the cell then fails, so the
-    figure glued just before never reaches the book). The check measures the layout the
-    glue's PNG was drawn with: one draw per figure instead of two (a draw of a multi-panel
-    figure costs about 0.3 s, mostly text layout).
+    a figure too wide for its fonts, or a font set too small.
     """
-    from myst_nb import glue  # the book's dependency, not the library's
-
-    draws = []  # the glue's PNG is drawn at fig.dpi (the inline backend's formatter)
-    cid = fig.canvas.mpl_connect("draw_event", draws.append)
-    try:
-        glue(key, fig, display=False)
-    finally:
-        fig.canvas.mpl_disconnect(cid)
-    small = readability(fig, min_pt, drawn=bool(draws))  # else (no PNG formatter) draw it here
+    small = readability(fig, min_pt)
     if small:
         listed = "; ".join(f"{t[:40]!r} {s:.1f} pt" for t, s in small[:6])
-        scale = display_scale(fig, drawn=True)
-        plt.close(fig)
         raise ValueError(
             f"figure {key!r}: {len(small)} text(s) would show below {min_pt:g} pt at "
-            f"{DISPLAY_PX} px (scale {scale:.2f}): {listed}; make the figure "
+            f"{DISPLAY_PX} px (scale {display_scale(fig):.2f}): {listed}; make the figure "
             f"narrower (about {FIG_WIDTH:g} in) or the font larger"
         )
+    from myst_nb import glue  # the book's dependency, not the library's
+
+    glue(key, fig, display=False)
     plt.close(fig)
 
 
