@@ -8,6 +8,7 @@ decisions on tiny folders, including the cases where the fast path must NOT be t
 
 from __future__ import annotations
 
+import importlib.util
 import os
 
 import pytest
@@ -144,3 +145,30 @@ def test_each_of_two_kernels_gets_its_share_of_blas_threads(monkeypatch):
     assert {os.environ[n] for n in bb.BLAS_THREADS} == {"4"}
     bb.kernel_threads(1)
     assert {os.environ[n] for n in bb.BLAS_THREADS} == {"8"}
+
+
+# --------------------------------------------------------------------------- overlapped work
+
+
+def test_the_designer_export_written_ahead_is_the_one_sphinx_keeps(tmp_path):
+    """The export made while the last notebooks run is current for Sphinx's handler
+    (tools/designer_ext.py calls export_designer.write(..., cache=True)): it is not redone."""
+    spec = importlib.util.spec_from_file_location(
+        "export_designer", bb.ROOT / "tools" / "export_designer.py"
+    )
+    export_designer = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(export_designer)
+
+    ahead = bb.DesignerExport(bb.ROOT)
+    ahead.outdir = tmp_path / "designer"
+    ahead.start()
+    ahead.wait()
+    files = {p.name: p.stat().st_mtime_ns for p in ahead.outdir.iterdir()}
+    assert {export_designer.DATA_FILE, export_designer.STATIC_FIGURE} <= set(files)
+    export_designer.write(ahead.outdir, repo=bb.ROOT, cache=True)
+    assert {p.name: p.stat().st_mtime_ns for p in ahead.outdir.iterdir()} == files
+    (ahead.outdir / "designer-data.sha256").write_text("another input")  # stale: redone
+    export_designer.write(ahead.outdir, repo=bb.ROOT, cache=True, figure=False)
+    assert (ahead.outdir / export_designer.DATA_FILE).stat().st_mtime_ns != files[
+        export_designer.DATA_FILE
+    ]

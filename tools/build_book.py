@@ -633,8 +633,20 @@ def longest_first(wave: list[Run], state: dict) -> list[Run]:
     return sorted(wave, key=lambda r: -cost(r))  # stable: ties keep the manifest order
 
 
-def execute_runs(root: Path, runs: list[Run], *, force: bool, only: list[str], jobs: int) -> int:
-    """Execute out-of-date runs. Returns the number executed; raises NotebookFailed."""
+def execute_runs(
+    root: Path,
+    runs: list[Run],
+    *,
+    force: bool,
+    only: list[str],
+    jobs: int,
+    idle: DesignerExport | None = None,
+) -> int:
+    """Execute out-of-date runs. Returns the number executed; raises NotebookFailed.
+
+    ``idle``, when given, is started as soon as a worker will have nothing more to do: when
+    the last wave executes fewer runs than ``jobs`` (the scorecard reads the other chapters'
+    notebooks and runs alone), alongside it."""
     build = root / "build"
     state = load_state(build)
     common = common_inputs(root)
@@ -682,6 +694,8 @@ def execute_runs(root: Path, runs: list[Run], *, force: bool, only: list[str], j
                     r.title,
                 )
                 todo.append((fut, r, h))
+            if idle is not None and wave is waves[-1] and len(todo) < max(1, jobs):
+                idle.start()  # a worker is free until the notebooks are done
             results = {}
             run_of = {fut: r for fut, r, _ in todo}
             for fut in cf.as_completed(run_of):
@@ -949,6 +963,56 @@ os._exit(code)
 """
 
 
+class DesignerExport:
+    """The "Design your floor" page's data (``tools/export_designer.py``), exported into the
+    staging HTML in a process of its own while the last notebooks run.
+
+    ``tools/designer_ext.py`` writes the export when Sphinx has finished, in Sphinx's main
+    process: ~3 s of floorlib and matplotlib after everything else (serial, on the critical
+    path). The export reads only floorlib and data files, never the executed notebooks, so it
+    can run before; written ahead (with its inputs' hash), Sphinx's handler finds it current
+    and only checks the hash. :meth:`wait` is called before Sphinx starts, so the two never
+    write at once. A failure here is only reported: the handler then exports (and fails) as
+    before."""
+
+    CODE = (
+        "import sys; from pathlib import Path; sys.path.insert(0, sys.argv[1] + '/tools'); "
+        "import export_designer; "
+        "export_designer.write(Path(sys.argv[2]), repo=Path(sys.argv[1]), cache=True)"
+    )
+
+    def __init__(self, root: Path) -> None:
+        self.root = root
+        self.outdir = root / "_build" / STAGING / "_build" / "html" / "_static" / "designer"
+        self.proc: subprocess.Popen | None = None
+        self.t0 = 0.0
+
+    def start(self) -> None:
+        if self.proc is not None:
+            return
+        self.t0 = time.monotonic()
+        env = dict(os.environ, MPLBACKEND="Agg")
+        cmd = [sys.executable, "-c", self.CODE, str(self.root), str(self.outdir)]
+        self.proc = subprocess.Popen(
+            cmd, cwd=self.root, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True
+        )
+
+    def wait(self) -> None:
+        if self.proc is None:
+            return
+        out, _ = self.proc.communicate()
+        secs = time.monotonic() - self.t0
+        if self.proc.returncode:
+            print(
+                f"note: the designer export ahead of Sphinx failed (exit {self.proc.returncode}); "
+                f"Sphinx exports it again:\n{out[-2000:]}",
+                flush=True,
+            )
+        else:
+            print(f"designer data exported alongside the notebooks ({secs:.1f} s)", flush=True)
+        self.proc = None
+
+
 def build_book(
     root: Path,
     *,
@@ -1144,7 +1208,14 @@ def _main(args: argparse.Namespace, root: Path) -> int:
                 status = "up to date" if why is None else "STALE     "
                 print(f"{status}  {r.name:40s} {r.label()}" + (f"  [{why}]" if why else ""))
             return 0
-        execute_runs(root, runs, force=args.force, only=args.only, jobs=args.jobs)
+        designer = None if args.no_book else DesignerExport(root)
+        try:
+            execute_runs(
+                root, runs, force=args.force, only=args.only, jobs=args.jobs, idle=designer
+            )
+        finally:
+            if designer is not None:
+                designer.wait()  # before Sphinx, whose handler writes the same files
     except ManifestError as exc:
         print(f"manifest error: {exc}", file=sys.stderr)
         return 2
