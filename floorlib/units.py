@@ -47,6 +47,14 @@ def __getattr__(name: str):
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
+@functools.lru_cache(maxsize=512)
+def _parsed(unit: str) -> pint.Unit:
+    """``unit`` read by the registry, once per string: pint parses a unit string in ~0.1 ms,
+    and a design study converts its overrides thousands of times (a Unit is immutable, so
+    one object serves every caller). A string pint cannot read raises (nothing cached)."""
+    return registry().Unit(unit)
+
+
 def parse_unit(name: str, unit) -> pint.Unit:
     """The pint unit written as ``unit``, or a ValueError naming ``name``.
 
@@ -73,7 +81,7 @@ def parse_unit(name: str, unit) -> pint.Unit:
     if not isinstance(unit, str):
         fail(f"{name} unit", unit, "a unit written as a string, e.g. 'N/m^3'")
     try:
-        return registry().Unit(unit)
+        return _parsed(unit)
     except UNIT_ERRORS:
         fail(f"{name} unit", unit, "a unit pint understands, e.g. 'N/m^3'")
 
