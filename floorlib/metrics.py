@@ -94,9 +94,10 @@ def peak(t, x) -> np.ndarray:
     ax = np.abs(x.reshape(x.shape[0], -1))
     out = np.max(ax[[0, -1]], axis=0)
     if ax.shape[0] >= 3:
-        y0, y1, y2 = ax[:-2], ax[1:-1], ax[2:]
-        t0, t1, t2 = t[:-2, None], t[1:-1, None], t[2:, None]
-        local = (y1 >= y0) & (y1 >= y2) & (y1 > 0)
+        # the interior local maxima: sample k + 1 of column j (a record has a few per period)
+        k, j = np.nonzero((ax[1:-1] >= ax[:-2]) & (ax[1:-1] >= ax[2:]) & (ax[1:-1] > 0))
+        y0, y1, y2 = ax[k, j], ax[k + 1, j], ax[k + 2, j]
+        t0, t1, t2 = t[k], t[k + 1], t[k + 2]
         # the parabola through (t0, y0), (t1, y1), (t2, y2): Newton's divided differences
         d1 = (y1 - y0) / (t1 - t0)
         d2 = (y2 - y1) / (t2 - t1)
@@ -104,9 +105,10 @@ def peak(t, x) -> np.ndarray:
         with np.errstate(divide="ignore", invalid="ignore"):
             tv = 0.5 * (t0 + t1) - d1 / (2 * c2)
             top = y0 + d1 * (tv - t0) + c2 * (tv - t0) * (tv - t1)
-        good = local & (c2 < 0) & (tv >= t0) & (tv <= t2)
-        refined = np.where(good, np.maximum(top, y1), np.where(local, y1, 0.0))
-        out = np.maximum(out, np.max(refined, axis=0))
+        good = (c2 < 0) & (tv >= t0) & (tv <= t2)
+        best = np.zeros(ax.shape[1])
+        np.maximum.at(best, j, np.where(good, np.maximum(top, y1), y1))
+        out = np.maximum(out, best)
     return float(out[0]) if flat else out
 
 
