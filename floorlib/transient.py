@@ -37,13 +37,18 @@ def _pieces(f: float, Y0: float, ramp: float):
     return [(0.0, T, ramp_sines), (T, np.inf, [(Y0, f)])]
 
 
-def _particular(floor: Floor, sines, t: np.ndarray, n: int):
-    """Steady state (q, q') and its derivative of a sum of sines, shapes (nt, 2n)."""
+def _particular(floor: Floor, sines, t: np.ndarray, n: int, gains: dict):
+    """Steady state (q, q') and its derivative of a sum of sines, shapes (nt, 2n).
+
+    ``gains`` holds ``H`` per frequency already computed for this floor (a response evaluates
+    each piece's sines at its start, over it and at its end: one transmissibility each)."""
     x = np.zeros((t.size, 2 * n))
     dx = np.zeros((t.size, 2 * n))
     for amp, fk in sines:
         wk = 2 * np.pi * fk
-        H = transmissibility(floor, [fk])[0]  # (n,) complex Y_i / Y0
+        if fk not in gains:
+            gains[fk] = transmissibility(floor, [fk])[0]  # (n,) complex Y_i / Y0
+        H = gains[fk]
         z = amp * np.exp(1j * wk * t)[:, None] * np.concatenate([H, 1j * wk * H])[None, :]
         x += np.imag(z)
         dx += np.imag(1j * wk * z)
@@ -122,18 +127,19 @@ def exact_response(
     x = np.zeros((t.size, 2 * n))
     dx = np.zeros((t.size, 2 * n))
     state = np.zeros(2 * n)  # at rest at t = 0
+    gains: dict = {}
     for t0, t1, sines in _pieces(float(f), float(Y0), ramp):
-        xp0, _ = _particular(floor, sines, np.array([t0]), n)
+        xp0, _ = _particular(floor, sines, np.array([t0]), n, gains)
         c = np.linalg.solve(V, state - xp0[0])
         inside = (t >= t0) & (t < t1) if np.isfinite(t1) else t >= t0
         if inside.any():
             tt = t[inside]
-            xp, dxp = _particular(floor, sines, tt, n)
+            xp, dxp = _particular(floor, sines, tt, n, gains)
             modal = np.exp(np.outer(tt - t0, lam)) * c
             x[inside] = xp + np.real(modal @ V.T)
             dx[inside] = dxp + np.real((modal * lam) @ V.T)
         if np.isfinite(t1):  # the state at the end of this piece starts the next one
-            xp1, _ = _particular(floor, sines, np.array([t1]), n)
+            xp1, _ = _particular(floor, sines, np.array([t1]), n, gains)
             state = xp1[0] + np.real(V @ (np.exp(lam * (t1 - t0)) * c))
     y0, _, a0 = base_motion(t, f, Y0, ramp)
     return TimeResponse(t, y0, x[:, :n], x[:, n:], dx[:, n:], float(f), float(Y0), a0, ramp)
