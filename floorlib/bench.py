@@ -22,7 +22,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy import optimize, signal
 
 from .tables import Column, TableError, read_table
 from .units import UNIT_ERRORS, registry
@@ -727,6 +726,8 @@ def find_peaks(t, a, window, min_amplitude: float = 0.0) -> Peaks:
             f"the signal is sampled too coarsely: {samples_per_period:.1f} samples per period at "
             f"{f_dom:.4g} Hz; expected at least 8"
         )
+    from scipy import signal  # imported on use: scipy.signal costs ~0.6 s at import
+
     idx, _ = signal.find_peaks(aw, distance=max(1, int(0.7 * samples_per_period)))
     half = max(2, int(round(samples_per_period / 4)))
     w = TWO_PI * f_dom
@@ -821,6 +822,8 @@ def fit_damped_sinusoid(t, a, window) -> SinusoidFit:
     tau = tw - tw[0]
     fd0 = _dominant_frequency(tw, aw)
     # decay-rate start: line through log |analytic envelope|, smoothed over one period
+    from scipy import optimize, signal  # imported on use (~0.9 s at import together)
+
     env = np.abs(signal.hilbert(aw - aw.mean()))
     keep = env > 0.05 * env.max()
     sigma0 = max(-np.polyfit(tau[keep], np.log(env[keep]), 1)[0], 1e-6)

@@ -28,7 +28,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats
+from scipy.special import ndtri
 
 __all__ = [
     "Linearised",
@@ -386,7 +386,9 @@ class Linearised:
         """
         if name not in self.sd:
             raise ValueError(f"output: {name!r} unknown; expected one of {sorted(self.sd)}")
-        z = stats.norm.ppf(0.5 + 0.5 * _confidence(confidence))
+        # the standard normal quantile: scipy.stats.norm.ppf is ndtri (scipy.stats itself
+        # costs ~0.5 s at import)
+        z = ndtri(0.5 + 0.5 * _confidence(confidence))
         lo = self.nominal[name] * np.exp(-z * self.sd[name])
         hi = self.nominal[name] * np.exp(z * self.sd[name])
         return (float(lo), float(hi)) if np.ndim(lo) == 0 else (lo, hi)
