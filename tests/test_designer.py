@@ -139,9 +139,14 @@ class Page:
         self.js("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(() => r(1))))")
 
     def close(self):
-        self.browser.close()
+        self.run(self._close())
         self.server.shutdown()
         self.loop.close()
+
+    async def _close(self):
+        # closing the websocket writes a frame, which needs an event loop: this page's, not the
+        # thread's (none after a test in this worker ran asyncio.run, as tools/check_html does)
+        self.browser.close()
 
 
 @pytest.fixture(scope="module")
