@@ -23,18 +23,21 @@ def dense_peaks(masses, stiffness, damping, f, Y0, t_end, ramp=0.0):
     b = np.asarray(damping, float)
     n = m.size
 
-    def accel(t, x):
-        y0, v0, _ = base_motion(t, f, Y0, ramp)
-        q, v = x[:n], x[n:]
-        below_q = np.concatenate([np.atleast_2d(y0 * np.ones_like(q[0])), q[:-1]])
-        below_v = np.concatenate([np.atleast_2d(v0 * np.ones_like(v[0])), v[:-1]])
-        force = k[:, None] * (below_q - q) + b[:, None] * (below_v - v)  # link i below mass i
-        force[:-1] -= k[1:, None] * (q[:-1] - q[1:]) + b[1:, None] * (v[:-1] - v[1:])
-        return force / m[:, None]
+    def accel(q, v, y0, v0):
+        """Accelerations at displacements ``q`` and velocities ``v``, (n,) at one time or (n, m)
+        at m times, with the base at ``y0``, ``v0``."""
+        shape = (n,) + (1,) * (q.ndim - 1)
+        kc, bc, mc = (a.reshape(shape) for a in (k, b, m))
+        below_q, below_v = np.empty_like(q), np.empty_like(v)  # what link i pulls mass i toward
+        below_q[0], below_q[1:] = y0, q[:-1]  # link 0 joins the base, link i mass i - 1
+        below_v[0], below_v[1:] = v0, v[:-1]
+        force = kc * (below_q - q) + bc * (below_v - v)  # link i below mass i
+        force[:-1] -= kc[1:] * (q[:-1] - q[1:]) + bc[1:] * (v[:-1] - v[1:])  # link i + 1 above
+        return force / mc
 
     def rhs(t, x):
-        x2 = x.reshape(2 * n, -1)
-        return np.concatenate([x2[n:], accel(t, x2)]).reshape(x.shape)
+        y0, v0, _ = base_motion(t, f, Y0, ramp)
+        return np.concatenate([x[n:], accel(x[:n], x[n:], y0, v0)])
 
     sol = solve_ivp(
         rhs,
@@ -57,8 +60,8 @@ def dense_peaks(masses, stiffness, damping, f, Y0, t_end, ramp=0.0):
     for chunk in np.array_split(t, max(1, t.size // 200_000)):
         x = sol.sol(chunk)
         peaks_y = np.maximum(peaks_y, np.max(np.abs(x[:n]), axis=1))
-        peaks_a = np.maximum(peaks_a, np.max(np.abs(accel(chunk, x)), axis=1))
-        y0, _, a0 = base_motion(chunk, f, Y0, ramp)
+        y0, v0, a0 = base_motion(chunk, f, Y0, ramp)
+        peaks_a = np.maximum(peaks_a, np.max(np.abs(accel(x[:n], x[n:], y0, v0)), axis=1))
         y0_peak = max(y0_peak, float(np.max(np.abs(y0))))
         a0_peak = max(a0_peak, float(np.max(np.abs(a0))))
     return peaks_y, peaks_a, y0_peak, a0_peak
