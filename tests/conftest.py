@@ -5,7 +5,15 @@ executed notebook, the built wheel, a headless Chromium) is computed once per wo
 it, so the tests of a file that defines one must stay on one worker. Plain ``loadscope`` keeps
 every file on one worker; this scheduler keeps only such files together and hands out every
 other test on its own, so the files of many independent slow tests (the book builder's, on
-tiny projects) are shared by all workers. Without xdist (``-n 0``) nothing here runs.
+tiny projects) are shared by all workers.
+
+Each worker gives BLAS its share of the CPUs (``cpu_count // workers``, as the book builder
+gives its kernels, ``tools/build_book.kernel_threads``) before numpy loads, in its own process
+and in the kernels it starts: OpenBLAS starts one thread per CPU in every process and its
+threads spin while they wait: the time-response notebook's small matrix products took 24.7 s
+of CPU with two threads and 15.7 s with one, on this machine shared with other work.
+
+Without xdist (``-n 0``) nothing here runs.
 
 (``--dist loadgroup`` with ``xdist_group`` marks would express the same, but pytest-xdist
 3.8 tags the node id through ``item._nodeid``, which pytest 9 no longer reads.)
@@ -14,6 +22,7 @@ tiny projects) are shared by all workers. Without xdist (``-n 0``) nothing here 
 from __future__ import annotations
 
 import ast
+import os
 from functools import cache
 from pathlib import Path
 
@@ -21,6 +30,19 @@ import pytest
 
 TESTS = Path(__file__).resolve().parent
 ROOT = TESTS.parent
+BLAS_THREADS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+def _blas_share() -> None:
+    """In an xdist worker: BLAS threads = its share of the CPUs (numpy reads this when it loads)."""
+    workers = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "0"))
+    if workers:
+        share = str(max(1, (os.cpu_count() or 1) // workers))
+        for name in BLAS_THREADS:
+            os.environ[name] = share
+
+
+_blas_share()
 
 
 def _fixture_scope(decorator: ast.expr) -> str | None:
