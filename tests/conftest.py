@@ -5,7 +5,9 @@ executed notebook, the built wheel, a headless Chromium) is computed once per wo
 it, so the tests of a file that defines one must stay on one worker. Plain ``loadscope`` keeps
 every file on one worker; this scheduler keeps only such files together and hands out every
 other test on its own, so the files of many independent slow tests (the book builder's, on
-tiny projects) are shared by all workers.
+tiny projects) are shared by all workers. The session fixtures defined here (``shared_runs``:
+chapter notebooks that several test files check with the same parameters) join their users in
+every file into one scope, so they too are computed once.
 
 Each worker gives BLAS its share of the CPUs (``cpu_count // workers``, as the book builder
 gives its kernels, ``tools/build_book.kernel_threads``) before numpy loads, in its own process
@@ -13,7 +15,7 @@ and in the kernels it starts: OpenBLAS starts one thread per CPU in every proces
 threads spin while they wait: the time-response notebook's small matrix products took 24.7 s
 of CPU with two threads and 15.7 s with one, on this machine shared with other work.
 
-Without xdist (``-n 0``) nothing here runs.
+Without xdist (``-n 0``) the scheduler and the BLAS share do not apply; the fixtures do.
 
 (``--dist loadgroup`` with ``xdist_group`` marks would express the same, but pytest-xdist
 3.8 tags the node id through ``item._nodeid``, which pytest 9 no longer reads.)
@@ -27,6 +29,7 @@ from functools import cache
 from pathlib import Path
 
 import pytest
+from notebook_runner import SharedRuns
 
 TESTS = Path(__file__).resolve().parent
 ROOT = TESTS.parent
@@ -43,6 +46,12 @@ def _blas_share() -> None:
 
 
 _blas_share()
+
+
+@pytest.fixture(scope="session")
+def shared_runs(tmp_path_factory) -> SharedRuns:
+    """Chapter notebooks run with the same parameters by several test files, executed once."""
+    return SharedRuns(tmp_path_factory.mktemp("shared_runs"))
 
 
 def _fixture_scope(decorator: ast.expr) -> str | None:
@@ -62,13 +71,27 @@ def _arguments(node: ast.FunctionDef) -> set[str]:
 
 
 @cache
+def _session_fixtures() -> frozenset[str]:
+    """The session-scoped fixtures defined in this file (tests of any file may use them)."""
+    tree = ast.parse(Path(__file__).read_text())
+    return frozenset(
+        f.name
+        for f in tree.body
+        if isinstance(f, ast.FunctionDef)
+        and any(_fixture_scope(d) == "session" for d in f.decorator_list)
+    )
+
+
+@cache
 def _groups(path: str) -> dict[str, str]:
     """Test function name -> its group in the test file at ``path`` (relative to the root).
 
     Tests that use (directly or through another fixture) one of the file's module- or
     session-scoped fixtures share a group with every test using any fixture connected to it;
     a test taking ``request`` (``request.getfixturevalue``) joins every such fixture of the
-    file. Tests without one are absent (each is its own scope). An unreadable file: one group.
+    file. A group using a session fixture of conftest.py is named after it, so its users in
+    every file are one group. Tests without one are absent (each is its own scope). An
+    unreadable file: one group.
     """
     file = ROOT / path
     if file.suffix != ".py" or TESTS not in file.parents:
@@ -85,7 +108,8 @@ def _groups(path: str) -> dict[str, str]:
         if scope is not None
     }
     shared = {name for name, scope in scopes.items() if scope in ("module", "session")}
-    parent = {name: name for name in shared}
+    across = _session_fixtures() - set(scopes)  # a fixture of the file hides conftest's
+    parent = {name: name for name in shared | across}
 
     def find(x: str) -> str:
         while parent[x] != x:
@@ -99,10 +123,12 @@ def _groups(path: str) -> dict[str, str]:
             name = todo.pop()
             if name == "request":
                 found |= shared
+            elif name in across:
+                found.add(name)
             elif name in by_name and name not in found:
                 found.add(name)
                 todo.extend(_arguments(by_name[name]))
-        return found & shared
+        return found & (shared | across)
 
     groups = {}
     for node in functions:
@@ -111,7 +137,10 @@ def _groups(path: str) -> dict[str, str]:
             parent[find(other)] = find(used[0])
         if used and node.name.startswith("test"):
             groups[node.name] = used[0]
-    return {name: f"{path}::{find(first)}" for name, first in groups.items()}
+    names = {root: f"{path}::{root}" for root in map(find, parent)}
+    for fixture in sorted(across, reverse=True):  # the first of them names a group using several
+        names[find(fixture)] = f"tests/conftest.py::{fixture}"
+    return {name: names[find(first)] for name, first in groups.items()}
 
 
 def _scope(nodeid: str) -> str:

@@ -6,11 +6,15 @@ file keeps at least one bad-parameter case through a real papermill kernel (``ex
 the kernel path (the error raised in the kernel, reported as ``PapermillExecutionError``)
 stays covered; the other bad cases run the same validation code at a fraction of the cost
 (a kernel start and the notebook's imports are about 2 s of CPU each).
+
+``SharedRuns`` executes a notebook that several test files check with the same parameters (the
+chapters' default runs, which the scorecard reads as the book does) once per session.
 """
 
 from __future__ import annotations
 
 import ast
+import json
 import math
 import os
 import re
@@ -65,6 +69,34 @@ def execute(template: Path, out: Path, **parameters) -> dict:
         progress_bar=False,
     )
     return glued_values(out)
+
+
+class SharedRuns:
+    """Notebooks executed once per test session, whichever test file asks first.
+
+    Each (template, parameters) runs once into ``folder/<n>-<name>/<name>.ipynb`` with its
+    tables in ``tables/`` beside it (``tables_dir`` is set here, not part of the key). The
+    callers are one scope for the xdist scheduler (tests/conftest.py), so a worker's instance
+    sees all of them. A failed run is not kept: the next caller runs it again and fails too.
+    """
+
+    def __init__(self, folder: Path):
+        self.folder = folder
+        self._runs: dict[str, Path] = {}
+
+    def execute(self, template: Path, **parameters) -> Path:
+        """The executed ``template`` with ``parameters`` (run now if not yet run)."""
+        key = json.dumps([str(template), parameters], sort_keys=True)
+        if key not in self._runs:
+            run = self.folder / f"{len(self._runs)}-{template.stem}"
+            out = run / f"{template.stem}.ipynb"
+            execute(template, out, tables_dir=str(run / "tables"), **parameters)
+            self._runs[key] = out
+        return self._runs[key]
+
+    def glued(self, template: Path, **parameters) -> dict:
+        """The values glued by that run (a fresh dict for each caller)."""
+        return glued_values(self.execute(template, **parameters))
 
 
 @dataclass

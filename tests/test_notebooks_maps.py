@@ -53,8 +53,8 @@ def sdof(cra, era, variant, mp):
 
 # ----------------------------------------------------------------------------- resonance maps
 @pytest.fixture(scope="module")
-def maps_default(tmp_path_factory):
-    return run(tmp_path_factory.mktemp("maps"), "resonance_maps")
+def maps_default(shared_runs):
+    return shared_runs.glued(NB / "resonance_maps.ipynb")  # the scorecard reads this run too
 
 
 def test_maps_default_against_one_mass_estimate(maps_default):

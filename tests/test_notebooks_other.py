@@ -89,8 +89,8 @@ def check_bench_uncertainty(g, n):
             assert g[f"{key}_all_peak_lo"] < g[f"{key}_peak0"] < g[f"{key}_all_peak_hi"]
 
 
-def test_bench_default(tmp_path):
-    g = run(tmp_path, "notebooks/bench.ipynb")
+def test_bench_default(shared_runs):
+    g = shared_runs.glued(ROOT / "notebooks" / "bench.ipynb")  # the scorecard reads this run too
     check_bench_tables(g)
     check_bench_uncertainty(g, 4000)
 

@@ -115,8 +115,8 @@ def test_schematics_bad_parameters(tmp_path):
 
 
 @pytest.fixture(scope="module")
-def time_default(tmp_path_factory):
-    return run("time_response", tmp_path_factory.mktemp("tr"))
+def time_default(shared_runs):
+    return shared_runs.glued(ROOT / "notebooks" / "time_response.ipynb")  # the scorecard reads it
 
 
 @pytest.fixture(scope="module")
@@ -246,9 +246,9 @@ def test_layer_afr_bad_parameters(tmp_path):
 
 
 @pytest.fixture(scope="module")
-def comparison(tmp_path_factory):
+def comparison(shared_runs, tmp_path_factory):
     tmp = tmp_path_factory.mktemp("cmp")
-    return run("afr_comparison", tmp), run(
+    return shared_runs.glued(ROOT / "notebooks" / "afr_comparison.ipynb"), run(
         "afr_comparison",
         tmp / "other",
         mp_range=[150.0, 300.0],

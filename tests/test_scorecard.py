@@ -1,6 +1,7 @@
 """Scorecard machinery: status rules, claims-file validation, and computations against hand physics."""
 
 import csv
+import shutil
 import sys
 from pathlib import Path
 
@@ -20,13 +21,15 @@ from floorlib.paper import scorecard as sc
 
 ROOT = Path(__file__).resolve().parents[1]
 
-# The chapter notebooks the scorecard reads, executed once for these tests on smaller grids
-# than the book's (every value tested here is checked against hand physics, not the grid).
+# The chapter notebooks the scorecard reads. With the book's (default) parameters, the runs the
+# chapters' own tests check too (conftest.shared_runs, executed once); the bench-corrected time
+# responses on a smaller grid than the book's (every value tested here is checked against hand
+# physics, not the grid).
 CHAPTER_RUNS = {
     "bench": ("bench", {}),
-    "resonance_maps": ("resonance_maps", {"n_grid": 21}),
-    "afr_comparison": ("afr_comparison", {"load_points": 15}),
-    "time_response_v2": ("time_response", {"frequencies": [20.0], "sweep": [1.0, 100.0, 40]}),
+    "resonance_maps": ("resonance_maps", {}),
+    "afr_comparison": ("afr_comparison", {}),
+    "time_response_v2": ("time_response", {}),
     "time_response_v2_bench": (
         "time_response",
         {"frequencies": [20.0], "sweep": [1.0, 100.0, 40], "preset": "bench_corrected"},
@@ -35,15 +38,14 @@ CHAPTER_RUNS = {
 
 
 @pytest.fixture(scope="session")
-def chapters_dir(tmp_path_factory):
+def chapters_dir(tmp_path_factory, shared_runs):
     out = tmp_path_factory.mktemp("chapters")
     for name, (template, params) in CHAPTER_RUNS.items():
-        execute(
-            ROOT / "notebooks" / f"{template}.ipynb",
-            out / f"{name}.ipynb",
-            tables_dir=str(out / "tables"),
-            **params,
-        )
+        notebook = ROOT / "notebooks" / f"{template}.ipynb"
+        if params:
+            execute(notebook, out / f"{name}.ipynb", tables_dir=str(out / "tables"), **params)
+        else:
+            shutil.copyfile(shared_runs.execute(notebook), out / f"{name}.ipynb")
     return out
 
 
