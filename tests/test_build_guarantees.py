@@ -392,8 +392,16 @@ def test_a_build_killed_midway_and_rerun_equals_a_clean_build(tproject, tmp_path
     proc.wait()
     assert not (tproject / "build" / "tables" / "slow.csv").exists()
 
-    subprocess.run([*cmd, "--root", str(tproject)], check=True, capture_output=True)
-    subprocess.run([*cmd, "--root", str(clean)], check=True, capture_output=True)
+    # the rerun and the clean build side by side: each spends the slow run's 8 s asleep
+    builds = [
+        subprocess.Popen(
+            [*cmd, "--root", str(root)], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True
+        )
+        for root in (tproject, clean)
+    ]
+    for b in builds:
+        out, _ = b.communicate()
+        assert b.returncode == 0, out
     assert _content(tproject) == _content(clean)
     assert (tproject / "build" / "tables" / "slow.csv").read_text() == "finished\n"
     again = subprocess.run([*cmd, "--root", str(tproject)], capture_output=True, text=True)
