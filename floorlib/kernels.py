@@ -414,7 +414,7 @@ def response_scaled(m, kinv, tau, w, power, mode, out, designs):
 # --- the first resonance --------------------------------------------------------------------
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, error_model="numpy")
 def first_natural_frequency(md, kd):
     """Lowest undamped natural frequency [Hz] of one chain (masses ``md``, ``kd = 1/k``).
 
@@ -459,165 +459,174 @@ def first_natural_frequency(md, kd):
     return math.sqrt(x) / (2.0 * math.pi)
 
 
-@nb.njit(cache=True)
-def _surface_gain2(md, kd, td, f):
-    """|Y_top / Y_0|^2 of one design at ``f`` [Hz], unscaled (the caller checks the range)."""
-    n = md.shape[0]
-    w = 2.0 * math.pi * f
-    s = w * w
-    yr, yi = 1.0, 0.0
-    gr, gi = s * md[n - 1], 0.0
-    p = 1.0  # |prod zt|^2
-    for i in range(n - 1, -1, -1):
-        zi = w * td[i]
-        nyr = yr - zi * yi - kd[i] * gr
-        nyi = yi + zi * yr - kd[i] * gi
-        if i > 0:
-            sm = s * md[i - 1]
-            gr, gi = gr - zi * gi + sm * nyr, gi + zi * gr + sm * nyi
-        yr, yi = nyr, nyi
-        p *= 1.0 + zi * zi
-    return p / (yr * yr + yi * yi)
+# phases of first_peak's search, each ending in one evaluation of gains. numpy integers (as
+# np.int64(0), np.bool_(True) there): numba types a Python constant as a literal, and a loop
+# variable that starts as one costs the typing of the whole loop two more rounds
+_START, _WALK, _GOLDEN, _FINAL, _DONE = (np.int64(i) for i in range(5))
+_WALK_LIMIT = 100000  # steps of the walk beyond the window (a safety stop; never reached)
 
 
-@nb.njit(cache=True)
-def _chunk_gains2(md, kd, td, f1, scan, p, count, work):
-    """Unscaled :func:`_surface_gain2` at ``f1 * scan[p:p + count]`` into ``work[6]``, vectorised
-    over the frequencies (rows 0-5: the state)."""
-    n = md.shape[0]
-    for c in range(count):
-        w = 2.0 * math.pi * (f1 * scan[p + c])
-        work[0, c] = w
-        work[1, c] = 1.0  # Y
-        work[2, c] = 0.0
-        work[3, c] = w * w * md[n - 1]  # G
-        work[4, c] = 0.0
-        work[5, c] = 1.0  # |prod zt|^2
-    for i in range(n - 1, -1, -1):
-        ti = td[i]
-        ki = kd[i]
-        mb = md[i - 1] if i > 0 else 0.0
-        for c in range(count):
-            w = work[0, c]
-            zi = w * ti
-            yr = work[1, c]
-            yi = work[2, c]
-            gr = work[3, c]
-            gi = work[4, c]
-            nyr = yr - zi * yi - ki * gr
-            nyi = yi + zi * yr - ki * gi
-            sm = w * w * mb
-            work[1, c] = nyr
-            work[2, c] = nyi
-            work[3, c] = gr - zi * gi + sm * nyr
-            work[4, c] = gi + zi * gr + sm * nyi
-            work[5, c] *= 1.0 + zi * zi
-    for c in range(count):
-        work[6, c] = work[5, c] / (work[1, c] * work[1, c] + work[2, c] * work[2, c])
-
-
-@nb.njit(cache=True)
-def _safe(g):
-    """Whether an unscaled gain is trustworthy (False for 0, inf, NaN and the extremes)."""
-    return g > TINY and g < BIG
-
-
-@nb.njit(cache=True)
-def _first_peak_design(md, kd, td, f1, scan, tol, work):
-    """(frequency [Hz], gain, all gains safe) of the first peak of one design.
-
-    Bracket: the scan runs up ``f1 * scan`` (the caller's window). If the gain already falls
-    at the window's start, it first steps down by the scan's ratio (the gain rises from 1 at
-    0 Hz, so a peak lies below); if it still rises at the window's end, it goes on up by the
-    same ratio (the gain tends to 0). So every chain with positive parameters has a bracket.
-    Then a golden-section search shrinks it below ``tol``.
-    """
-    points = scan.shape[0]
-    fa = f1 * scan[0]
-    fb = f1 * scan[1]
-    ga = _surface_gain2(md, kd, td, fa)
-    gb = _surface_gain2(md, kd, td, fb)
-    safe = _safe(ga) and _safe(gb)
-    if not gb > ga:  # falling at the start: step down until the gain below is lower
-        down = scan[0] / scan[1]
-        lo, hi = fa, fb
-        for _ in range(100000):
-            lo = fa * down
-            gl = _surface_gain2(md, kd, td, lo)
-            safe = safe and _safe(gl)
-            if not (gl > ga and lo > 0.0):
-                break
-            fb, fa, ga = fa, lo, gl
-        hi = fb
-    else:
-        up = scan[points - 1] / scan[points - 2]
-        lo, hi = fa, fb
-        p = 2
-        found = False
-        while p < points:  # the window, SCAN_CHUNK frequencies at a time
-            count = min(SCAN_CHUNK, points - p)
-            _chunk_gains2(md, kd, td, f1, scan, p, count, work)
-            for c in range(count):
-                hi = f1 * scan[p + c]
-                gc = work[6, c]
-                safe = safe and _safe(gc)
-                if not gc > gb:
-                    found = True
-                    break
-                fa, fb, gb = fb, hi, gc
-            if found:
-                break
-            p += count
-        for q in range(p, points + 100000):
-            if found:
-                break
-            hi = f1 * scan[q] if q < points else fb * up
-            gc = _surface_gain2(md, kd, td, hi)
-            safe = safe and _safe(gc)
-            if not gc > gb:
-                break
-            fa, fb, gb = fb, hi, gc
-        lo = fa
-    golden = (math.sqrt(5.0) - 1.0) / 2.0
-    x1 = hi - golden * (hi - lo)
-    x2 = lo + golden * (hi - lo)
-    ga = _surface_gain2(md, kd, td, x1)
-    gb = _surface_gain2(md, kd, td, x2)
-    for _ in range(400):
-        if not (hi - lo >= tol and x1 < x2):
-            break
-        left = ga > gb
-        if left:  # the maximum lies in [lo, x2]
-            hi, x2, gb = x2, x1, ga
-            x1 = hi - golden * (hi - lo)
-            x = x1
-        else:  # it lies in [x1, hi]
-            lo, x1, ga = x1, x2, gb
-            x2 = lo + golden * (hi - lo)
-            x = x2
-        g = _surface_gain2(md, kd, td, x)
-        if left:
-            ga = g
-        else:
-            gb = g
-    fr = 0.5 * (lo + hi)
-    g = _surface_gain2(md, kd, td, fr)
-    return fr, math.sqrt(g), safe and _safe(g)
-
-
-@nb.njit(cache=True, nogil=True)
+@nb.njit(cache=True, nogil=True, error_model="numpy")
 def first_peak(m, kinv, tau, scan, tol, fr, peak, f1, d0, d1):
     """First local maximum of :math:`|Y_{top}/Y_0|` per design ``d0:d1``: scan, then golden section.
 
-    The scan is ``f1 * scan`` (extended beyond it where needed, see ``_first_peak_design``)
-    with ``f1`` the first natural frequency computed here; writes the peak frequency [Hz]
-    (bracket midpoint, bracket narrower than ``tol``), the gain there and ``f1`` into ``fr``,
-    ``peak``, ``f1``.
+    Writes the peak frequency [Hz] (bracket midpoint, bracket narrower than ``tol`` [Hz]), the
+    gain there [-] and the first natural frequency ``f1`` [Hz] (computed here) into ``fr``,
+    ``peak``, ``f1``; ``fr`` is NaN where a gain left the unscaled range (long chains far above
+    their first mode: the caller redoes those designs).
+
+    Bracket: the gains at ``f1 * scan[0:2]`` tell the direction. Rising: a walk up the scan
+    ``f1 * scan`` (the caller's window), and on up by its last ratio beyond it (the gain tends
+    to 0); falling at the window's start: a walk down by the scan's ratio (the gain rises from 1
+    at 0 Hz, so a peak lies below). The walk stops at the first frequency whose gain does not
+    rise; its two neighbours bracket the peak, so every chain with positive parameters has one.
+    Then a golden-section search shrinks the bracket below ``tol``.
+
+    One compiled evaluation of gains serves every phase (start, walk, golden section, final
+    gain): the search is a loop whose body evaluates ``count`` frequencies, vectorised over
+    them (a walk takes ``SCAN_CHUNK`` at a time), and then advances the phase. One copy of the
+    recursion instead of one per call site keeps the first compile short.
     """
+    n = m.shape[1]
+    points = scan.shape[0]
+    end = points + _WALK_LIMIT  # the walk's last position
+    first = SCAN_CHUNK if points > SCAN_CHUNK else points  # the first chunk: the scan's start
+    golden = (math.sqrt(5.0) - 1.0) / 2.0
+    # rows: frequency [Hz], Y (re, im), G (re, im), |prod zt|^2, gain^2; a column per frequency
     work = np.empty((7, SCAN_CHUNK))
+    F = work[0]
+    Yr = work[1]
+    Yi = work[2]
+    Gr = work[3]
+    Gi = work[4]
+    P = work[5]
+    G2 = work[6]
     for d in range(d0, d1):
-        md, kd, td = m[d], kinv[d], tau[d]
-        f1[d] = first_natural_frequency(md, kd)
-        a, g, safe = _first_peak_design(md, kd, td, f1[d], scan, tol, work)
-        fr[d] = a if safe else np.nan  # NaN: the caller redoes the design (numpy engine)
-        peak[d] = g
+        md = m[d]
+        kd = kinv[d]
+        td = tau[d]
+        fd = first_natural_frequency(md, kd)
+        f1[d] = fd
+        for c in range(first):
+            F[c] = fd * scan[c]
+        count = first
+        p = first  # the walk's position: a scan point, then a step beyond the window
+        ratio = scan[points - 1] / scan[points - 2]  # beyond the window
+        phase = _START
+        safe = np.bool_(True)  # every gain of the walk in range
+        it = np.int64(0)  # golden-section steps
+        prev = cur = gcur = lo = hi = x1 = x2 = ga = gb = 0.0
+        while phase != _DONE:
+            # the gains^2 at F[:count], unscaled (the recursion of response, surface magnitude)
+            for c in range(count):
+                w = 2.0 * math.pi * F[c]
+                Yr[c] = 1.0
+                Yi[c] = 0.0
+                Gr[c] = w * w * md[n - 1]
+                Gi[c] = 0.0
+                P[c] = 1.0
+            for i in range(n - 1, -1, -1):
+                ti = td[i]
+                ki = kd[i]
+                mb = md[i - 1] if i > 0 else 0.0
+                for c in range(count):
+                    w = 2.0 * math.pi * F[c]
+                    zi = w * ti
+                    yr = Yr[c]
+                    yi = Yi[c]
+                    gr = Gr[c]
+                    gi = Gi[c]
+                    nyr = yr - zi * yi - ki * gr
+                    nyi = yi + zi * yr - ki * gi
+                    sm = w * w * mb
+                    Yr[c] = nyr
+                    Yi[c] = nyi
+                    Gr[c] = gr - zi * gi + sm * nyr
+                    Gi[c] = gi + zi * gr + sm * nyi
+                    P[c] *= 1.0 + zi * zi
+            for c in range(count):
+                G2[c] = P[c] / (Yr[c] * Yr[c] + Yi[c] * Yi[c])
+            if phase == _FINAL:
+                g = G2[0]
+                peak[d] = math.sqrt(g)
+                fr[d] = np.nan  # the caller redoes the design
+                if safe & (g > TINY) & (g < BIG):
+                    fr[d] = 0.5 * (lo + hi)
+                phase = _DONE
+            elif phase == _GOLDEN:  # the new point's gain (two at the first step)
+                if count == 2:
+                    ga = G2[0]
+                    gb = G2[1]
+                elif F[0] == x1:
+                    ga = G2[0]
+                else:
+                    gb = G2[0]
+                count = 1
+                F[0] = 0.5 * (lo + hi)
+                phase = _FINAL
+                if (it < 400) & (hi - lo >= tol) & (x1 < x2):
+                    it += 1
+                    phase = _GOLDEN
+                    if ga > gb:  # the maximum lies in [lo, x2]
+                        hi = x2
+                        x2 = x1
+                        gb = ga
+                        x1 = hi - golden * (hi - lo)
+                        F[0] = x1
+                    else:  # it lies in [x1, hi]
+                        lo = x1
+                        x1 = x2
+                        ga = gb
+                        x2 = lo + golden * (hi - lo)
+                        F[0] = x2
+            else:  # the walk: up to the first gain not above the one before
+                c0 = 0
+                if phase == _START:  # its direction, from the scan's first two gains
+                    phase = _WALK
+                    prev = F[0]
+                    cur = F[1]
+                    gcur = G2[1]
+                    c0 = 2
+                    g = G2[0]
+                    safe = (g > TINY) & (g < BIG) & (gcur > TINY) & (gcur < BIG)
+                    if not gcur > g:  # falling at the start: down by the scan's ratio
+                        prev = F[1]
+                        cur = F[0]
+                        gcur = g
+                        ratio = scan[0] / scan[1]
+                        p = points
+                        c0 = count
+                stop = p >= end
+                for c in range(c0, count):
+                    x = F[c]
+                    g = G2[c]
+                    safe = safe & (g > TINY) & (g < BIG)
+                    if not ((g > gcur) & (x > 0.0)):  # x and prev bracket the peak (at cur)
+                        cur = x
+                        stop = True
+                        break
+                    prev = cur
+                    cur = x
+                    gcur = g
+                if stop:  # the bracket [lo, hi]: prev and cur, in order
+                    lo = prev
+                    hi = cur
+                    if hi < lo:
+                        lo = cur
+                        hi = prev
+                    phase = _GOLDEN
+                    it = 0
+                    x1 = hi - golden * (hi - lo)
+                    x2 = lo + golden * (hi - lo)
+                    F[0] = x1
+                    F[1] = x2
+                    count = 2
+                else:  # the walk's next frequencies: the scan, then on by the ratio
+                    count = end - p
+                    if count > SCAN_CHUNK:
+                        count = SCAN_CHUNK
+                    x = cur
+                    for c in range(count):
+                        x = fd * scan[p] if p < points else x * ratio
+                        F[c] = x
+                        p += 1
