@@ -303,24 +303,13 @@ def resonance(
     Parameters
     ----------
     floor : Floor
-    tol : float
-        Width [Hz] of the final bracket around the peak.
-    window : (float, float)
-        The scan's range as multiples of the first undamped natural frequency [-].
-    points : int
-        Frequencies of the scan over ``window``.
-    engine : {"auto", "numba", "numpy"}
-
-    Parameters
-    ----------
-    floor : Floor
         A chain (or a grid of designs).
     tol : float
-        Tolerance of the peak frequency [Hz], > 0.
+        Width [Hz] of the final bracket around the peak, > 0.
     window : (float, float)
-        Scan range as factors [-] of the first undamped natural frequency.
+        The scan's range as multiples [-] of the first undamped natural frequency.
     points : int
-        Scan points (>= 3).
+        Frequencies of the scan over ``window`` (>= 3).
     engine : {"auto", "numba", "numpy"}
         As for :func:`transmissibility`.
 
