@@ -27,6 +27,8 @@ from IPython.core.inputtransformer2 import TransformerManager
 from papermill.iorw import load_notebook_node
 from papermill.parameterize import parameterize_notebook
 
+from tools.build_book import ipc_kernel_manager
+
 ROOT = Path(__file__).resolve().parents[1]
 _NP_SCALAR = re.compile(r"np\.(?:float|int)\d*\((.*)\)")
 
@@ -67,6 +69,7 @@ def execute(template: Path, out: Path, **parameters) -> dict:
         cwd=str(ROOT),
         kernel_name="python3",
         progress_bar=False,
+        kernel_manager_class=ipc_kernel_manager(),
     )
     return glued_values(out)
 

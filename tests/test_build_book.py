@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import importlib.util
 import json
+import os
 import shutil
 import sys
 from pathlib import Path
@@ -322,3 +323,12 @@ def test_empty_title_is_a_clear_error(project, capsys):
     write_manifest(project, manifest)
     assert build(project) == 2
     assert "title = '  '; expected a non-empty string" in capsys.readouterr().err
+
+
+def test_kernels_use_uniquely_named_ipc_sockets():
+    """No TCP port race between kernels started at once: IPC sockets, a fresh name each."""
+    manager = bb.ipc_kernel_manager()
+    a, b = manager(kernel_name="python3"), manager(kernel_name="python3")
+    assert a.transport == b.transport == "ipc"
+    assert a.ip != b.ip and os.path.isabs(a.ip)
+    assert bb.ipc_kernel_manager() is manager  # one class: papermill's kernels share it

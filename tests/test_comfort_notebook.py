@@ -9,6 +9,7 @@ import pytest
 from notebook_runner import first_error, glued_values
 
 import floorlib as fl
+from tools.build_book import ipc_kernel_manager
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOK = ROOT / "notebooks" / "comfort_design.ipynb"
@@ -19,7 +20,13 @@ _glued = glued_values
 
 def _run(tmp_path_factory, name, **parameters):
     out = tmp_path_factory.mktemp(name) / "out.ipynb"
-    pm.execute_notebook(str(NOTEBOOK), str(out), parameters=parameters, cwd=str(ROOT))
+    pm.execute_notebook(
+        str(NOTEBOOK),
+        str(out),
+        parameters=parameters,
+        cwd=str(ROOT),
+        kernel_manager_class=ipc_kernel_manager(),
+    )
     return _glued(out)
 
 
@@ -129,7 +136,11 @@ def test_bad_parameters_stop_early(tmp_path):
     """Through a papermill kernel: the error is reported from the validation cell."""
     with pytest.raises(pm.PapermillExecutionError) as err:
         pm.execute_notebook(
-            str(NOTEBOOK), str(tmp_path / "bad.ipynb"), parameters={"variant": 3}, cwd=str(ROOT)
+            str(NOTEBOOK),
+            str(tmp_path / "bad.ipynb"),
+            parameters={"variant": 3},
+            cwd=str(ROOT),
+            kernel_manager_class=ipc_kernel_manager(),
         )
     assert err.value.ename == "ValueError" and "variant" in err.value.evalue
     assert err.value.exec_count <= 4  # the validation cell, before any computation

@@ -46,6 +46,7 @@ import base64
 import concurrent.futures as cf
 import contextlib
 import fcntl
+import functools
 import glob
 import hashlib
 import json
@@ -462,6 +463,36 @@ def kernel_environment() -> None:
     os.environ["MPLBACKEND"] = INLINE_BACKEND
 
 
+@functools.cache
+def ipc_kernel_manager() -> type:
+    """The kernel manager every notebook run uses: Unix sockets with fresh names, not TCP ports.
+
+    jupyter_client chooses a kernel's five TCP ports by binding port 0 and closing the socket;
+    the kernel binds them a moment later. Two kernels started at once (the builder's workers,
+    the test suite's workers) can be handed the same port, and one dies with "Address already
+    in use" before running a cell (seen in ``make test``). Over IPC each kernel's sockets are
+    files named by a fresh UUID in the temporary directory, so no two kernels can collide; the
+    manager removes them when the kernel stops. Pass it to papermill as
+    ``kernel_manager_class=``.
+    """
+    import tempfile
+    import uuid
+
+    from jupyter_client.manager import AsyncKernelManager
+    from traitlets import default
+
+    class IPCKernelManager(AsyncKernelManager):
+        @default("transport")
+        def _transport_default(self):
+            return "ipc"
+
+        @default("ip")
+        def _ip_default(self):
+            return os.path.join(tempfile.gettempdir(), f"kernel-{uuid.uuid4().hex}")
+
+    return IPCKernelManager
+
+
 BLAS_THREADS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 
 
@@ -499,6 +530,7 @@ def execute(
             kernel_name="python3",
             progress_bar=False,
             log_output=False,
+            kernel_manager_class=ipc_kernel_manager(),
         )
     except pm.PapermillExecutionError as exc:
         return {

@@ -102,7 +102,14 @@ def main(argv: list[str] | None = None) -> int:
     build_book.kernel_environment()
     print(f"running {nb} with {params or 'its defaults'} -> {out}", flush=True)
     try:
-        pm.execute_notebook(str(nb), str(out), parameters=params, progress_bar=False, cwd=ROOT)
+        pm.execute_notebook(
+            str(nb),
+            str(out),
+            parameters=params,
+            progress_bar=False,
+            cwd=ROOT,
+            kernel_manager_class=build_book.ipc_kernel_manager(),
+        )
     except pm.PapermillExecutionError as exc:
         print(f"FAILED in cell {exc.cell_index}: {exc.ename}: {exc.evalue}", file=sys.stderr)
         print(f"the partly executed notebook is {out}", file=sys.stderr)
