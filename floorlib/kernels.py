@@ -228,7 +228,13 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
     # rows of Y (real part; the imaginary part ``rows`` further): row i + 1 mass i, row 0 the
     # base, row n + 1 the start above the top; the surface needs only three, in turn
     rows = 3 if surface else n + 2
-    blk = BLOCK if surface else max(16, min(BLOCK, WORK_BYTES // (16 * rows)))
+    blk = BLOCK  # numba's min/max would compile as functions of their own: ifs
+    if not surface:
+        blk = WORK_BYTES // (16 * rows)
+        if blk > BLOCK:
+            blk = BLOCK
+        if blk < 16:
+            blk = 16
     work = np.empty((2 * rows + 4, blk))
     wf = work.reshape(work.size)
     g = 2 * rows  # rows g, g + 1: G; g + 2: |prod zt|^2; g + 3: |H| of the surface
@@ -251,9 +257,11 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
     for d in range(d0, d1):
         md, kd, td = m[d], kinv[d], tau[d]
         o = out[d].reshape(nf * cols)
-        bad = 0
+        bad = np.int64(0)  # not a literal 0: numba types the loop in 2 rounds, not 4
         for j0 in range(0, nf, blk):
-            nb_ = min(blk, nf - j0)
+            nb_ = nf - j0
+            if nb_ > blk:
+                nb_ = blk
             wb = w[j0 : j0 + nb_]
             u = (top + 1) % 3 if surface else top + 1
             mtop = md[n - 1]
