@@ -541,8 +541,11 @@ def targets(
 
 def _compute_only(grid: Floor, f: np.ndarray, mode: int):
     """The response kernel over every design of ``grid``, each thread into its own small output
-    (a few designs, at most 256 KiB: it stays in the L2 cache), so no memory traffic: what the
-    arithmetic alone costs, to set beside ``np.copyto`` of the real output."""
+    (a few designs, at most 1 MiB: it stays in an L2 cache of 2 MiB per core, as on the machine
+    the committed run used), so no memory traffic: what the arithmetic alone costs, to set
+    beside ``np.copyto`` of the real output. Each call costs about 10 us of Python and dispatch
+    (more when both threads want the GIL at once): at 256 KiB, two designs per call, that was a
+    fifth of the time, and "compute only" came out slower than the kernel into the real array."""
     from concurrent.futures import ThreadPoolExecutor
 
     from floorlib.response import _QUANTITY_POWER, _flat_chain
@@ -550,7 +553,7 @@ def _compute_only(grid: Floor, f: np.ndarray, mode: int):
     m, kinv, tau = _flat_chain(grid)
     w = 2 * np.pi * f
     cols = (2 if mode & 2 else 2 * grid.n) // (2 if mode & 1 else 1)
-    chunk = max(1, (1 << 18) // (8 * f.size * cols))
+    chunk = max(1, (1 << 20) // (8 * f.size * cols))
     nt = kernels.threads()
     edges = [m.shape[0] * t // nt for t in range(nt + 1)]
     power = _QUANTITY_POWER["displacement"]
