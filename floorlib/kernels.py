@@ -120,6 +120,17 @@ def _stream(typingctx, arr, index, value):
     return sig, codegen
 
 
+def _pair(context, builder, signature, args):
+    """For the intrinsics ``(arr, index, re, im)``: the 16-byte vector ``(re, im)`` and the
+    address of ``arr[index]`` as a pointer to such a vector."""
+    a, i, x, y = args
+    data = context.make_array(signature.args[0])(context, builder, a).data
+    vt = ir.VectorType(ir.DoubleType(), 2)
+    v = builder.insert_element(ir.Constant(vt, None), x, ir.Constant(ir.IntType(32), 0))
+    v = builder.insert_element(v, y, ir.Constant(ir.IntType(32), 1))
+    return v, builder.bitcast(builder.gep(data, [i]), vt.as_pointer())
+
+
 @intrinsic
 def _stream2(typingctx, arr, index, re, im):
     """``arr[index:index + 2] = re, im`` as one non-temporal 16-byte store (``movntpd``); the
@@ -127,12 +138,8 @@ def _stream2(typingctx, arr, index, re, im):
     sig = types.void(arr, index, re, im)
 
     def codegen(context, builder, signature, args):
-        a, i, x, y = args
-        data = context.make_array(signature.args[0])(context, builder, a).data
-        vt = ir.VectorType(ir.DoubleType(), 2)
-        v = builder.insert_element(ir.Constant(vt, None), x, ir.Constant(ir.IntType(32), 0))
-        v = builder.insert_element(v, y, ir.Constant(ir.IntType(32), 1))
-        store = builder.store(v, builder.bitcast(builder.gep(data, [i]), vt.as_pointer()), 16)
+        v, ptr = _pair(context, builder, signature, args)
+        store = builder.store(v, ptr, 16)
         one = ir.Constant(ir.IntType(32), 1)
         store.set_metadata("nontemporal", builder.module.add_metadata([one]))
         return context.get_dummy_value()
@@ -146,12 +153,8 @@ def _put2(typingctx, arr, index, re, im):
     sig = types.void(arr, index, re, im)
 
     def codegen(context, builder, signature, args):
-        a, i, x, y = args
-        data = context.make_array(signature.args[0])(context, builder, a).data
-        vt = ir.VectorType(ir.DoubleType(), 2)
-        v = builder.insert_element(ir.Constant(vt, None), x, ir.Constant(ir.IntType(32), 0))
-        v = builder.insert_element(v, y, ir.Constant(ir.IntType(32), 1))
-        builder.store(v, builder.bitcast(builder.gep(data, [i]), vt.as_pointer()), 8)
+        v, ptr = _pair(context, builder, signature, args)
+        builder.store(v, ptr, 8)
         return context.get_dummy_value()
 
     return sig, codegen
