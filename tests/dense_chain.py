@@ -1,6 +1,6 @@
-"""Independent physics for the scorecard and inverse-fit tests: the chain's equations of motion
-assembled by hand from Newton's law and solved densely, and the first resonance found by brute
-force. Nothing here calls floorlib."""
+"""Independent physics for the tests (scorecard, inverse fit, kernels) and the benchmark: the
+chain's equations of motion assembled by hand from Newton's law and solved densely, a 40-digit
+elimination, and the first resonance found by brute force. Nothing here calls floorlib."""
 
 from __future__ import annotations
 

@@ -306,19 +306,31 @@ def machine() -> dict:
 # --- issue 14: the targets, each a ratio measured side by side in this run -------------------
 
 
-def _baseline():
-    """Today's kernels (before issue 14), ``tools/baseline_kernels.py``."""
+def _load(name: str, path):
+    """The module at ``path`` under ``name`` (once per process): for files outside a package."""
     import importlib.util
-    from pathlib import Path
 
-    name = "floorlib_baseline_kernels"
     if name not in sys.modules:
-        path = Path(__file__).with_name("baseline_kernels.py")
         spec = importlib.util.spec_from_file_location(name, path)
         mod = importlib.util.module_from_spec(spec)
         sys.modules[name] = mod  # numba's cache looks the module up by name
         spec.loader.exec_module(mod)
     return sys.modules[name]
+
+
+def _baseline():
+    """Today's kernels (before issue 14), ``tools/baseline_kernels.py``."""
+    from pathlib import Path
+
+    return _load("floorlib_baseline_kernels", Path(__file__).with_name("baseline_kernels.py"))
+
+
+def _reference():
+    """``tests/dense_chain.py``: the 40-digit elimination the kernel tests compare with."""
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "tests" / "dense_chain.py"
+    return _load("floorlib_dense_chain_reference", path)
 
 
 def _threaded(fn, a, *rest):
@@ -372,21 +384,9 @@ def _long_chain_check(n: int = 100, frequencies: int = 5, seed: int = 1) -> dict
     f = np.geomspace(0.01, 1e4, 200)
     old = _baseline().transmissibility(floor, f)
     new = transmissibility(floor, f)
-    mp.mp.dps = 40
     worst = 0.0
     for jf in np.linspace(0, f.size - 1, frequencies).astype(int):
-        w = 2 * mp.pi * mp.mpf(f[jf])
-        z = [mp.mpf(k[i]) + 1j * w * mp.mpf(b[i]) for i in range(n)]
-        dg = [z[i] + (z[i + 1] if i + 1 < n else 0) - w * w * mp.mpf(m[i]) for i in range(n)]
-        c, d = [mp.mpc(0)] * n, [mp.mpc(0)] * n
-        for i in range(n):
-            den = dg[i] + (z[i] * c[i - 1] if i else 0)
-            c[i] = -z[i + 1] / den if i + 1 < n else 0
-            d[i] = ((z[0] if i == 0 else 0) + (z[i] * d[i - 1] if i else 0)) / den
-        y = d[-1]
-        for i in range(n - 1, -1, -1):
-            if i < n - 1:
-                y = d[i] - c[i] * y
+        for i, y in enumerate(_reference().thomas_mpmath(m, k, b, f[jf], dps=40)):
             a = abs(y)
             if 1e-290 < a < 1e290:
                 h = complex(new[jf, i])
