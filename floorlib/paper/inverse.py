@@ -281,24 +281,6 @@ def residuals(x, claims=None, which=None, variant: int = 2) -> np.ndarray:
     return np.stack([(v[..., i] - claims[i].target) / claims[i].tol for i in which], axis=-1)
 
 
-class _Batched:
-    """The ``workers`` of ``least_squares``: the residuals of all the points of one
-    finite-difference Jacobian in one :func:`residuals` call instead of one call per point.
-
-    ``least_squares`` evaluates the Jacobian's points as ``workers(fun, points)`` and expects
-    ``fun`` at each point. ``fun`` is the fit's residual function, ``point -> residuals(
-    from_unit(clip(point - 1, 0, 1)), claims, which, variant)``, which this computes for the
-    stack: the same values (each point's designs and peak searches are its own), a fraction
-    of the Python overhead (a fit spends most of its time in its Jacobians)."""
-
-    def __init__(self, claims, which, variant):
-        self.claims, self.which, self.variant = claims, which, variant
-
-    def __call__(self, fun, points):
-        x = np.array([from_unit(np.clip(v - 1.0, 0.0, 1.0)) for v in points])
-        return list(residuals(x, self.claims, self.which, self.variant))
-
-
 @dataclass(frozen=True)
 class Fit:
     """The best of several bounded least-squares fits."""
@@ -341,8 +323,18 @@ def fit(
     rng = np.random.default_rng(seed)
     starts = rng.uniform(0.0, 1.0, size=(int(n_starts), len(BOUNDS)))
 
-    def fun(v):  # the fit runs on v = 1 + u in [1, 2], so relative steps never vanish at u = 0
-        return residuals(from_unit(np.clip(v - 1.0, 0.0, 1.0)), claims, which, variant)
+    def point(v):  # the fit runs on v = 1 + u in [1, 2], so relative steps never vanish at u = 0
+        return from_unit(np.clip(v - 1.0, 0.0, 1.0))
+
+    def fun(v):
+        return residuals(point(v), claims, which, variant)
+
+    def jacobian_points(fun, points):
+        """least_squares' ``workers``: ``fun`` at every point of one finite-difference Jacobian,
+        here in one :func:`residuals` call for the stack (the same values: each point's designs
+        and peak searches are its own; a fraction of the Python overhead, and a fit spends most
+        of its time in its Jacobians)."""
+        return list(residuals(np.array([point(v) for v in points]), claims, which, variant))
 
     best, costs = None, []
     for u0 in starts:
@@ -353,12 +345,12 @@ def fit(
             method="trf",
             diff_step=1e-4,
             max_nfev=max_nfev,
-            workers=_Batched(claims, which, variant),
+            workers=jacobian_points,
         )
         costs.append(r.cost)
         if best is None or r.cost < best.cost:
             best = r
-    u = np.clip(best.x - 1.0, 0.0, 1.0)
+    u = np.clip(best.x - 1.0, 0.0, 1.0)  # the unit-box point of point(best.x)
     edge = tuple(NAMES[i] for i in range(len(BOUNDS)) if min(u[i], 1 - u[i]) < 1e-4)
     return Fit(
         x=from_unit(u),
