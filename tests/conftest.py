@@ -31,21 +31,14 @@ from pathlib import Path
 import pytest
 from notebook_runner import SharedRuns
 
+from tools.build_book import kernel_threads
+
 TESTS = Path(__file__).resolve().parent
 ROOT = TESTS.parent
-BLAS_THREADS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 
-
-def _blas_share() -> None:
-    """In an xdist worker: BLAS threads = its share of the CPUs (numpy reads this when it loads)."""
-    workers = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "0"))
-    if workers:
-        share = str(max(1, (os.cpu_count() or 1) // workers))
-        for name in BLAS_THREADS:
-            os.environ[name] = share
-
-
-_blas_share()
+WORKERS = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "0"))  # 0: not under xdist
+if WORKERS:
+    kernel_threads(WORKERS)  # this worker's share of the CPUs for BLAS, as the builder's
 
 
 @pytest.fixture(scope="session")
