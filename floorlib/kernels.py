@@ -28,9 +28,9 @@ between them and the rows are read and written half as often (an odd chain start
 that changes nothing: ``k = b = m = 0`` is exactly the identity). The block is written to the
 output contiguously, one frequency's values after the other. Into a large reused ``out=`` with
 non-temporal stores (``movntpd`` per complex value, ``movnti`` per real one; whole lines in
-order): one memory write per cache line, not a
-read for ownership and a write, as ``np.copyto`` writes. A fresh output is written through the
-cache: its page faults have just zeroed those lines there (non-temporal stores measured slower).
+order): one memory write per cache line, not a read for ownership and a write, as
+``np.copyto`` writes. A fresh output is written through the cache: its page faults have just
+zeroed those lines there (non-temporal stores measured slower).
 
 **Any chain length.** For long chains or high frequencies ``Yt`` grows like the product of the
 links' ``w^2 m / k`` and overflows double precision (n = 100 at 1 kHz: 10³⁰⁰), although the answer

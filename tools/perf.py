@@ -539,13 +539,13 @@ def targets(
     return res
 
 
-def _compute_only(grid: Floor, f: np.ndarray, mode: int):
+def _compute_only(grid: Floor, f: np.ndarray, mode: int, chunk_bytes: int = 1 << 20):
     """The response kernel over every design of ``grid``, each thread into its own small output
-    (a few designs, at most 1 MiB: it stays in an L2 cache of 2 MiB per core, as on the machine
-    the committed run used), so no memory traffic: what the arithmetic alone costs, to set
-    beside ``np.copyto`` of the real output. Each call costs about 10 us of Python and dispatch
-    (more when both threads want the GIL at once): at 256 KiB, two designs per call, that was a
-    fifth of the time, and "compute only" came out slower than the kernel into the real array."""
+    (a few designs, at most ``chunk_bytes``: it stays in the L2 cache, 2 MiB per core on the
+    machine the committed run used), so no memory traffic: what the arithmetic alone costs, to
+    set beside ``np.copyto`` of the real output. Refined at low load, 256 KiB to 1.5 MiB gave
+    the same figure within the run-to-run noise (9.1-10.2 ns per frequency for every mass,
+    6.7-6.8 ns for the surface |H|)."""
     from concurrent.futures import ThreadPoolExecutor
 
     from floorlib.response import _QUANTITY_POWER, _flat_chain
@@ -553,7 +553,7 @@ def _compute_only(grid: Floor, f: np.ndarray, mode: int):
     m, kinv, tau = _flat_chain(grid)
     w = 2 * np.pi * f
     cols = (2 if mode & 2 else 2 * grid.n) // (2 if mode & 1 else 1)
-    chunk = max(1, (1 << 20) // (8 * f.size * cols))
+    chunk = max(1, chunk_bytes // (8 * f.size * cols))
     nt = kernels.threads()
     edges = [m.shape[0] * t // nt for t in range(nt + 1)]
     power = _QUANTITY_POWER["displacement"]
