@@ -5,7 +5,7 @@ parameter injection, then the notebook's first cells run in this process. Each n
 file keeps at least one bad-parameter case through a real papermill kernel (``execute``), so
 the kernel path (the error raised in the kernel, reported as ``PapermillExecutionError``)
 stays covered; the other bad cases run the same validation code at a fraction of the cost
-(a kernel start and the notebook's imports are about 2 s of CPU each).
+(a kernel's start and the notebook's imports, even from a zygote, cost more than the check).
 
 ``SharedRuns`` executes a notebook that several test files check with the same parameters (the
 chapters' default runs, which the scorecard reads as the book does) once per session.
@@ -14,6 +14,7 @@ chapters' default runs, which the scorecard reads as the book does) once per ses
 from __future__ import annotations
 
 import ast
+import atexit
 import json
 import math
 import os
@@ -27,7 +28,7 @@ from IPython.core.inputtransformer2 import TransformerManager
 from papermill.iorw import load_notebook_node
 from papermill.parameterize import parameterize_notebook
 
-from tools.build_book import ipc_kernel_manager
+from tools.build_book import ipc_kernel_manager, kernel_zygote
 
 ROOT = Path(__file__).resolve().parents[1]
 _NP_SCALAR = re.compile(r"np\.(?:float|int)\d*\((.*)\)")
@@ -60,8 +61,16 @@ def glued_values(path: Path) -> dict:
 
 
 def execute(template: Path, out: Path, **parameters) -> dict:
-    """Execute ``template`` into ``out`` with ``parameters``; return its glued values."""
+    """Execute ``template`` into ``out`` with ``parameters``; return its glued values.
+
+    The kernel is forked from this process's zygote (started at the first run), as the book
+    builder's are: a kernel's start and the notebooks' common imports are paid once per test
+    worker (``tools/kernel_zygote.py``; a run whose environment differs starts a new kernel).
+    """
     out.parent.mkdir(parents=True, exist_ok=True)
+    if kernel_zygote.current() is None:
+        kernel_zygote.start(ROOT)
+        atexit.register(kernel_zygote.stop)
     pm.execute_notebook(
         str(template),
         str(out),

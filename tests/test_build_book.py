@@ -84,7 +84,9 @@ def write_manifest(root: Path, manifest: dict) -> None:
 
 
 def build(root: Path, *args: str) -> int:
-    return bb.main(["--root", str(root), "--no-book", *args])
+    """Build ``root``'s notebooks. Fresh kernels: the tiny project's notebooks import nothing a
+    zygote would have imported (its forked kernels are tested in test_kernel_zygote.py)."""
+    return bb.main(["--root", str(root), "--no-book", "--fresh-kernels", *args])
 
 
 def outputs(root: Path) -> dict[str, int]:

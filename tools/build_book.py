@@ -49,6 +49,8 @@ import fcntl
 import functools
 import glob
 import hashlib
+import importlib
+import importlib.util
 import json
 import math
 import os
@@ -62,6 +64,23 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
+
+
+def _sibling(name: str):
+    """The module ``name`` of tools/, whether this file runs as a script, is loaded from its path
+    (the builder's tests) or is imported as ``tools.build_book``: one module object per way."""
+    if __package__:
+        return importlib.import_module(f"{__package__}.{name}")
+    if name not in sys.modules:
+        path = Path(__file__).resolve().parent / f"{name}.py"
+        spec = importlib.util.spec_from_file_location(name, path)
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[name] = module
+        spec.loader.exec_module(module)
+    return sys.modules[name]
+
+
+kernel_zygote = _sibling("kernel_zygote")
 
 ROOT = Path(__file__).resolve().parents[1]
 STATE_NAME = ".build_state.json"
@@ -474,12 +493,18 @@ def ipc_kernel_manager() -> type:
     files named by a fresh UUID in the temporary directory, so no two kernels can collide; the
     manager removes them when the kernel stops. Pass it to papermill as
     ``kernel_manager_class=``.
+
+    When this process has started a zygote (:mod:`kernel_zygote`), the kernel is forked from
+    it where it can be (same interpreter, working directory and environment), else started as
+    usual.
     """
     import tempfile
     import uuid
 
     from jupyter_client.manager import AsyncKernelManager
     from traitlets import default
+
+    provisioner = kernel_zygote.provisioner_class()
 
     class IPCKernelManager(AsyncKernelManager):
         @default("transport")
@@ -489,6 +514,14 @@ def ipc_kernel_manager() -> type:
         @default("ip")
         def _ip_default(self):
             return os.path.join(tempfile.gettempdir(), f"kernel-{uuid.uuid4().hex}")
+
+        async def _async_pre_start_kernel(self, **kw):
+            if self.provisioner is None:  # not on restarts: the same provisioner
+                self.kernel_id = self.kernel_id or kw.pop("kernel_id", None) or str(uuid.uuid4())
+                self.provisioner = provisioner(
+                    kernel_id=self.kernel_id, kernel_spec=self.kernel_spec, parent=self
+                )
+            return await super()._async_pre_start_kernel(**kw)
 
     return IPCKernelManager
 
@@ -508,6 +541,17 @@ def kernel_threads(jobs: int) -> None:
     share = str(max(1, (os.cpu_count() or 1) // max(1, jobs)))
     for name in BLAS_THREADS:
         os.environ[name] = share
+
+
+def start_worker(jobs: int, root: str, zygote: bool = True) -> None:
+    """Set up a worker process that runs notebooks: its kernels' BLAS share
+    (:func:`kernel_threads`) and backend (:func:`kernel_environment`), then, with ``zygote``,
+    the zygote its kernels fork from (:mod:`kernel_zygote`: a kernel's fixed start, about 2 s
+    of CPU, is paid once per worker instead of once per notebook)."""
+    kernel_threads(jobs)
+    kernel_environment()
+    if zygote:
+        kernel_zygote.start(root)
 
 
 def execute(
@@ -562,7 +606,8 @@ def _children_cpu() -> float:
     it ran): a run's cost is the difference around it. On a shared machine wall time says how
     busy the machine was; CPU time what a run costs."""
     ru = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return ru.ru_utime + ru.ru_stime + time.process_time()
+    forked = kernel_zygote.reaped_cpu() + kernel_zygote.setup_cpu()  # not our children
+    return ru.ru_utime + ru.ru_stime + time.process_time() + forked
 
 
 def format_failure(run: Run, res: dict, kept: Path | None) -> str:
@@ -673,12 +718,14 @@ def execute_runs(
     only: list[str],
     jobs: int,
     idle: DesignerExport | None = None,
+    zygote: bool = True,
 ) -> int:
     """Execute out-of-date runs. Returns the number executed; raises NotebookFailed.
 
     ``idle``, when given, is started as soon as a worker will have nothing more to do: when
     the last wave executes fewer runs than ``jobs`` (the scorecard reads the other chapters'
-    notebooks and runs alone), alongside it."""
+    notebooks and runs alone), alongside it. ``zygote``: the workers fork their kernels from a
+    zygote (:func:`start_worker`)."""
     build = root / "build"
     state = load_state(build)
     common = common_inputs(root)
@@ -701,7 +748,7 @@ def execute_runs(
     executed, n, total, cpu_total = 0, 0, len(selected), 0.0
     t_all = time.monotonic()
     with cf.ProcessPoolExecutor(
-        max_workers=max(1, jobs), initializer=kernel_threads, initargs=(jobs,)
+        max_workers=max(1, jobs), initializer=start_worker, initargs=(jobs, str(root), zygote)
     ) as pool:
         for wave in waves:
             todo = []
@@ -1215,6 +1262,11 @@ def main(argv: list[str] | None = None) -> int:
         help="notebooks executed at a time, and Sphinx's processes (default 2)",
     )
     ap.add_argument(
+        "--fresh-kernels",
+        action="store_true",
+        help="start every notebook's kernel as a new process, not forked from a zygote",
+    )
+    ap.add_argument(
         "--no-book", action="store_true", help="execute notebooks only; do not run jupyter-book"
     )
     ap.add_argument(
@@ -1243,7 +1295,13 @@ def _main(args: argparse.Namespace, root: Path) -> int:
         designer = None if args.no_book else DesignerExport(root)
         try:
             execute_runs(
-                root, runs, force=args.force, only=args.only, jobs=args.jobs, idle=designer
+                root,
+                runs,
+                force=args.force,
+                only=args.only,
+                jobs=args.jobs,
+                idle=designer,
+                zygote=not args.fresh_kernels,
             )
         finally:
             if designer is not None:
