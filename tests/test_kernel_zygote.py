@@ -27,6 +27,7 @@ print(json.dumps({
     "pid": os.getpid(), "ppid": os.getppid(), "cwd": os.getcwd(), "path0": sys.path[0],
     "probe": os.environ.get("ZYGOTE_PROBE"), "name": __name__, "argv0": sys.argv[0],
     "numpy_loaded": "numpy" in sys.modules, "stdin": sys.stdin.read(),
+    "draws": [__import__("random").random(), __import__("numpy").random.random()],
 }))
 """
 FIGURE = """
@@ -34,7 +35,7 @@ import matplotlib.pyplot as plt
 fig, ax = plt.subplots(figsize=(3, 2))
 ax.plot([0, 1, 2], [1, 0, 2])
 """
-MODULES = ("ipykernel.kernelapp", "numpy", "matplotlib.pyplot")
+MODULES = ("ipykernel.kernelapp", "numpy.random", "matplotlib.pyplot")
 
 
 def notebook(path: Path, *cells: str) -> Path:
@@ -87,13 +88,15 @@ def use(zygote, monkeypatch):
 def test_forked_kernel_sees_what_a_started_kernel_sees(use, monkeypatch):
     folder = Path(use.cwd)
     nb = notebook(folder / "probe.ipynb", PROBE)
-    forked = probe(nb, folder)
+    forked, again = probe(nb, folder), probe(nb, folder)
     monkeypatch.setattr(kernel_zygote, "_current", None)
     started = probe(nb, folder)
+    # each kernel its own random state (Python's and numpy's global generators), not the server's
+    assert all(a != b for a, b in zip(forked["draws"], again["draws"], strict=True))
     assert forked["ppid"] == use.proc.pid  # forked by the server, not started by us
     assert started["ppid"] == os.getpid()
     assert forked["numpy_loaded"] and not started["numpy_loaded"]
-    same = {k: v for k, v in started.items() if k not in ("pid", "ppid", "numpy_loaded")}
+    same = {k: v for k, v in started.items() if k not in ("pid", "ppid", "numpy_loaded", "draws")}
     assert {k: forked[k] for k in same} == same
     assert same["cwd"] == str(folder) and same["probe"] == "inherited" and same["stdin"] == ""
 

@@ -1,20 +1,28 @@
 """Notebook kernels forked from a process that has already imported what every notebook imports.
 
-A fresh ipykernel costs about 2.5 s of CPU before its first cell does any work: Python and
-ipykernel start (0.3 s), the notebooks' common imports (numpy, pandas, matplotlib, floorlib and
-its book helpers: 1.2 s) and numba's first-compile set-up (LLVM, its registries: 0.4 s). The
-book runs 16 notebooks, the test suite more; that is about a third of the build's CPU. A
-*zygote* pays it once: a server process imports those modules, then forks one child per kernel.
-The child is a fresh ipykernel in every respect a notebook can see (its own process, session,
-working directory, environment, connection file); it only finds the modules already in
-``sys.modules``.
+A kernel started as a new process pays, before its notebook does any work, for Python and
+ipykernel, the notebooks' common imports (numpy, pandas, matplotlib, floorlib and its book
+helpers) and numba's set-up and cache load of floorlib's compiled kernels. Measured on this
+machine: a notebook of those imports alone costs 1.2 s of CPU in a started kernel and 0.2 s in
+a forked one; the own-floor chapter 2.45 s and 0.65 s, with the same outputs, byte for byte.
+The book runs 16 notebooks, the test suite more. A *zygote* pays it once: a server process
+imports those modules and runs a warm-up (:data:`WARMUP`: floorlib's kernels from numba's
+cache, compiled if it is empty), then forks one child per kernel. The child is a fresh
+ipykernel in every respect a notebook relies on (its own process, session, working directory,
+environment, connection file, random state); it finds the modules already in ``sys.modules``,
+and it shares the server's string-hash seed (as under a fixed ``PYTHONHASHSEED``).
 
 What could make a forked kernel differ from a started one, and how it is excluded:
 
 - **The environment.** Modules read some variables when they are imported (numba's
   ``NUMBA_*``, OpenBLAS's thread count, ``MPLBACKEND``). A kernel is forked only when the
   environment it is launched with equals the server's, except for the per-launch variables
-  jupyter_client sets (``JPY_*``); otherwise it is started as usual.
+  (:data:`PER_LAUNCH`: jupyter_client's ``JPY_*``, pytest's current test); otherwise it is
+  started as usual.
+- **Threads.** A fork copies only the forking thread: the server refuses to serve (and every
+  kernel is started as usual, with a message) if its imports or warm-up left a thread running.
+- **Random state.** Python's ``random`` reseeds itself in a forked child; numpy's global
+  generator does not, so the child reseeds it from the OS, as a fresh import would.
 - **Working directory and ``sys.path``.** The server imports with the same ``sys.path`` a kernel
   has (``''`` first: the working directory) from the directory it was started in; a kernel asked
   for elsewhere is started as usual, so ``import floorlib`` finds the same files either way.
@@ -379,6 +387,9 @@ def _become_kernel(request: dict) -> None:
     os.chdir(request["cwd"])
     os.environ.clear()
     os.environ.update(request["env"])
+    legacy = sys.modules.get("numpy.random")
+    if legacy is not None:  # numpy's global generator: fresh entropy, as in a new process
+        legacy.seed()
     import ipykernel_launcher
 
     sys.argv = [ipykernel_launcher.__file__, *request["argv"]]
