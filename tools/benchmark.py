@@ -133,6 +133,17 @@ def report_targets(t: dict) -> list[str]:
                 f"  first use, {label.replace('_', ' ')}: import {c['import']:.2f} s; kernels "
                 f"{c['kernels_total']:.2f} s wall, {c['kernels_total_cpu']:.2f} s CPU"
             )
+    if "build" in t:
+        b = t["build"]
+        lines.append(
+            "  the build (a copy of the checkout): "
+            + ", ".join(
+                f"{k.replace('_', ' ')} {v['seconds']:.1f} s wall, {v['cpu_seconds']:.0f} s CPU"
+                for k, v in b.items()
+                if isinstance(v, dict)
+            )
+            + f"; load average after {' '.join(f'{x:.1f}' for x in b['load_average'])}"
+        )
     return lines
 
 
@@ -142,6 +153,11 @@ def main(argv=None) -> int:
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--save", metavar="FILE", help="write the figures as JSON")
     ap.add_argument("--no-compile", action="store_true", help="skip the first-call timings")
+    ap.add_argument(
+        "--no-build",
+        action="store_true",
+        help="skip target 6 (cold and warm `make book`, `make test` on a copy of the checkout)",
+    )
     args = ap.parse_args(argv)
     size = dict(n_era=20, n_mp=20, nf=500) if args.small else {}
     r = perf.run(repeats=args.repeats, **size)
@@ -154,6 +170,10 @@ def main(argv=None) -> int:
         startup=not args.no_compile,
         **size,
     )
+    if not args.no_build:
+        b = perf.build_times()
+        r["issue14"]["build"] = b
+        r["issue14"]["targets"].update(perf.build_targets(b))
     print("\n".join(report_targets(r["issue14"])))
     if args.save:
         r["about"] = (

@@ -53,6 +53,7 @@ import importlib
 import importlib.util
 import json
 import math
+import multiprocessing.util
 import os
 import re
 import resource
@@ -552,6 +553,9 @@ def start_worker(jobs: int, root: str, zygote: bool = True) -> None:
     kernel_environment()
     if zygote:
         kernel_zygote.start(root)
+        # a pool's worker leaves through multiprocessing's exit (no atexit): stop the zygote
+        # there, so that its kernels' and its own CPU time reach this process's accounting
+        multiprocessing.util.Finalize(None, kernel_zygote.stop, exitpriority=10)
 
 
 def execute(

@@ -22,6 +22,7 @@ import subprocess
 import sys
 import time
 import tracemalloc
+from pathlib import Path
 
 import numpy as np
 
@@ -274,6 +275,74 @@ def compile_times() -> dict:
     return out
 
 
+def build_times(root=None, tests: bool = True) -> dict:
+    """Target 6: the README's commands timed on a copy of this checkout, environment present.
+
+    The files git tracks (else the tree, without build outputs and caches) are copied, with
+    their times, into a temporary folder beside which ``.venv`` is linked, so ``make`` finds the
+    environment installed and nothing else: no executed notebook, no HTML, no numba cache
+    (``floorlib``'s ``__pycache__`` is not copied; ``NUMBA_CACHE_DIR`` is unset). Then
+    ``make book`` twice (cold, then warm: nothing changed) and, with ``tests``, ``make test``.
+    Wall seconds of each, and the CPU seconds of everything each started.
+    """
+    import shutil
+    import tempfile
+
+    root = Path(root or Path(__file__).resolve().parents[1])
+    try:
+        listed = subprocess.run(
+            ["git", "ls-files", "-z"], cwd=root, capture_output=True, check=True
+        ).stdout
+        files = [root / f for f in listed.decode().split("\0") if f]
+    except (OSError, subprocess.CalledProcessError):  # not a git checkout: the tree
+        skip = {".git", ".venv", "build", "_build", "__pycache__"}
+        files = [f for f in root.rglob("*") if f.is_file() and not skip & set(f.parts)]
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
+    out = {}
+    with tempfile.TemporaryDirectory(prefix="floorbook-build-") as tmp:
+        copy = Path(tmp) / "book"
+        for f in files:
+            target = copy / f.relative_to(root)
+            target.parent.mkdir(parents=True, exist_ok=True)
+            if f.is_symlink():  # package data link into data/: a link in the copy too
+                target.symlink_to(os.readlink(f))
+            elif f.is_file():
+                shutil.copy2(f, target)
+        (copy / ".venv").symlink_to(root / ".venv")
+        steps = [("cold_book", "book"), ("warm_book", "book")] + (
+            [("test", "test")] if tests else []
+        )
+        for label, target in steps:
+            before = resource.getrusage(resource.RUSAGE_CHILDREN)
+            t0 = time.perf_counter()
+            p = subprocess.run(["make", target], cwd=copy, env=env, capture_output=True, text=True)
+            wall = time.perf_counter() - t0
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
+            cpu = (after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime)
+            if p.returncode != 0:
+                raise RuntimeError(
+                    f"make {target} failed in the copy:\n{p.stdout[-3000:]}{p.stderr[-3000:]}"
+                )
+            out[label] = {"seconds": wall, "cpu_seconds": cpu}
+    out["load_average"] = list(os.getloadavg())
+    return out
+
+
+def build_targets(b: dict) -> dict:
+    """Target 6's entries from :func:`build_times`."""
+    tg = {
+        "6_cold_book_seconds": _target(
+            b["cold_book"]["seconds"], 60.0, what="cold `make book`, environment present [s, wall]"
+        ),
+        "6_warm_book_seconds": _target(
+            b["warm_book"]["seconds"], 5.0, what="warm `make book`, nothing changed [s, wall]"
+        ),
+    }
+    if "test" in b:
+        tg["6_test_seconds"] = _target(b["test"]["seconds"], 180.0, what="`make test` [s, wall]")
+    return tg
+
+
 def machine() -> dict:
     """Where and when: CPU, cores, load, versions."""
     import numba
@@ -320,15 +389,11 @@ def _load(name: str, path):
 
 def _baseline():
     """Today's kernels (before issue 14), ``tools/baseline_kernels.py``."""
-    from pathlib import Path
-
     return _load("floorlib_baseline_kernels", Path(__file__).with_name("baseline_kernels.py"))
 
 
 def _reference():
     """``tests/dense_chain.py``: the 40-digit elimination the kernel tests compare with."""
-    from pathlib import Path
-
     path = Path(__file__).resolve().parents[1] / "tests" / "dense_chain.py"
     return _load("floorlib_dense_chain_reference", path)
 
