@@ -4,7 +4,9 @@ Run ``make bench`` (full size: 100 x 100 designs x 2000 frequencies) or, e.g.,
 ``python tools/benchmark.py --small`` for a quick look. ``--save FILE`` writes the figures as
 JSON (the book quotes the committed full-size run from ``data/performance_full_size.json``).
 Timings are medians of ``--repeats`` runs in this one process; the slow methods run on a subset
-of the designs and are extrapolated per design (they scale linearly in the designs).
+of the designs and are extrapolated per design (they scale linearly in the designs). Issue 14's
+build targets are timed last, on a copy of the checkout: a cold and a warm ``make book`` and a
+``make test`` (about five minutes; ``--no-build`` skips them).
 """
 
 from __future__ import annotations
