@@ -332,14 +332,14 @@ def build_targets(b: dict) -> dict:
     """Target 6's entries from :func:`build_times`."""
     tg = {
         "6_cold_book_seconds": _target(
-            b["cold_book"]["seconds"], 60.0, what="cold `make book`, environment present [s, wall]"
+            b["cold_book"]["seconds"], 60.0, what="cold make book, environment present [s, wall]"
         ),
         "6_warm_book_seconds": _target(
-            b["warm_book"]["seconds"], 5.0, what="warm `make book`, nothing changed [s, wall]"
+            b["warm_book"]["seconds"], 5.0, what="warm make book, nothing changed [s, wall]"
         ),
     }
     if "test" in b:
-        tg["6_test_seconds"] = _target(b["test"]["seconds"], 180.0, what="`make test` [s, wall]")
+        tg["6_test_seconds"] = _target(b["test"]["seconds"], 180.0, what="make test [s, wall]")
     return tg
 
 
