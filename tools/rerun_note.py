@@ -12,6 +12,7 @@ Loaded through ``sphinx: local_extensions`` in ``_config.yml``.
 from __future__ import annotations
 
 import ast
+import functools
 import json
 import shlex
 from pathlib import Path
@@ -25,16 +26,20 @@ PAPERMILL = ".venv/bin/papermill"
 
 
 def load_runs(root: Path) -> dict[str, dict]:
-    """The manifest's runs by docname (``build/notebooks/layer_afr_v1``); {} without a manifest."""
+    """The manifest's runs by docname (``build/notebooks/layer_afr_v1``); {} without a manifest.
+
+    Read once per version of the file (every executed page asks), a fresh dict for each caller.
+    """
     path = root / MANIFEST
     if not path.is_file():
         return {}
+    return {k: dict(v) for k, v in _runs(path, path.stat().st_mtime_ns).items()}
+
+
+@functools.lru_cache(maxsize=4)
+def _runs(path: Path, mtime_ns: int) -> dict[str, dict]:
     runs = (yaml.safe_load(path.read_text()) or {}).get("runs") or []
-    out = {}
-    for run in runs:
-        docname = "build/" + Path(run["output"]).with_suffix("").as_posix()
-        out[docname] = run
-    return out
+    return {"build/" + Path(run["output"]).with_suffix("").as_posix(): run for run in runs}
 
 
 def template_parameters(path: Path) -> dict[str, str]:
