@@ -377,7 +377,7 @@
     const lv = live || { resonance: [], isolation: [] };
     const wait = live ? "" : " (computing ...)";
     return `<svg viewBox="0 0 ${W} ${axis + 26}" class="fd-strip" role="img" aria-label="absorber density scale">
-      <style>text{font-size:13px;fill:${col.text}}</style>
+      <style>text{font-size:13px;fill:${col.text};paint-order:stroke;stroke:${col.bg};stroke-width:4px;stroke-linejoin:round}</style>
       <line id="fd-era-marker" x1="${X(params.Era)}" x2="${X(params.Era)}" y1="14" y2="${axis}" stroke="${col.accent}" stroke-width="2.5" opacity="0.75"/>
       <text x="${x0}" y="12">book: resonance avoidance, all loads${none(rec.loads)} (searched ${D.era_search[0]}–${D.era_search[1]})</text>
       ${bar(rec.loads, 16, col.okFill)}
