@@ -191,7 +191,7 @@
       },
       axes: [
         Object.assign({ label: "frequency f [Hz]", labelSize: 20, size: 36 }, axis),
-        Object.assign({ label: "|Y_i / Y_0| [–]", labelSize: 20, size: 48 }, axis),
+        Object.assign({ label: "|Yᵢ / Y₀| [–]", labelSize: 20, size: 48 }, axis),
       ],
       legend: { live: true },
       cursor: { drag: { x: false, y: false } },
