@@ -6,28 +6,16 @@ from pathlib import Path
 import numpy as np
 import papermill as pm
 import pytest
-from notebook_runner import first_error, glued_values
+from notebook_runner import execute, first_error
 
 import floorlib as fl
-from tools.build_book import ipc_kernel_manager
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOK = ROOT / "notebooks" / "comfort_design.ipynb"
 
 
-_glued = glued_values
-
-
 def _run(tmp_path_factory, name, **parameters):
-    out = tmp_path_factory.mktemp(name) / "out.ipynb"
-    pm.execute_notebook(
-        str(NOTEBOOK),
-        str(out),
-        parameters=parameters,
-        cwd=str(ROOT),
-        kernel_manager_class=ipc_kernel_manager(),
-    )
-    return _glued(out)
+    return execute(NOTEBOOK, tmp_path_factory.mktemp(name) / "out.ipynb", **parameters)
 
 
 @pytest.fixture(scope="module")
@@ -135,13 +123,7 @@ def test_best_isolation_design_against_brute_force(default, preset, key):
 def test_bad_parameters_stop_early(tmp_path):
     """Through a papermill kernel: the error is reported from the validation cell."""
     with pytest.raises(pm.PapermillExecutionError) as err:
-        pm.execute_notebook(
-            str(NOTEBOOK),
-            str(tmp_path / "bad.ipynb"),
-            parameters={"variant": 3},
-            cwd=str(ROOT),
-            kernel_manager_class=ipc_kernel_manager(),
-        )
+        execute(NOTEBOOK, tmp_path / "bad.ipynb", variant=3)
     assert err.value.ename == "ValueError" and "variant" in err.value.evalue
     assert err.value.exec_count <= 4  # the validation cell, before any computation
 
