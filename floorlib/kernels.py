@@ -46,6 +46,14 @@ range of designs ``d0:d1``; :func:`run` splits the designs over threads (one cal
 of work arrays, per thread). One compiled kernel serves the serial and the parallel case and
 every output mode, which keeps the first use of a fresh process (compile) short; the summaries
 of :mod:`floorlib.summaries` call the same kernel.
+
+**First use.** What a fresh process pays is numba typing and lowering every statement and LLVM
+optimising the result, so the kernels read their parameters and write their output at flat
+indices through small intrinsics (``_get``, ``_put``, ``_put2``, ``_stream``, ``_stream2``: one
+call to type and one address each; C-contiguous arrays of any dimension) instead of taking row
+views, reshaping and indexing in 2-D, and unpack no tuples. Only the work rows inside the
+vectorised loops over a block keep 2-D indexing: there, flat offsets made LLVM's full-mode loops
+25 % slower.
 """
 
 from __future__ import annotations
@@ -98,20 +106,33 @@ def run(kernel, designs: int, work: int, *args) -> None:
         fut.result()
 
 
-# --- streaming stores --------------------------------------------------------------------------
+# --- flat accesses and streaming stores --------------------------------------------------------
+#
+# Each takes a C-contiguous array of any dimension and a flat index into its elements (no
+# negative-index wrap-around, no bounds check), and casts the index to intp and a stored value
+# to the array's dtype: one compiled version per array type, whatever the arguments' types.
+
+
+def _flat(arr, f64=False):
+    """Whether ``arr`` is the type of a C-contiguous array (of float64 with ``f64``): the
+    intrinsics' condition (else they do not type, rather than address it wrongly)."""
+    ok = isinstance(arr, types.Array) and arr.layout == "C"
+    return ok and (arr.dtype == types.float64 or not f64)
 
 
 @intrinsic
 def _stream(typingctx, arr, index, value):
-    """``arr[index] = value`` (1-D float64) as a non-temporal store: it bypasses the cache, so
+    """``arr.flat[index] = value`` (float64) as a non-temporal store: it bypasses the cache, so
     writing a large output costs one memory write per line instead of a read and a write."""
-    sig = types.void(arr, index, value)
+    if not _flat(arr, True):
+        return None
+    sig = types.void(arr, types.intp, arr.dtype)
 
     def codegen(context, builder, signature, args):
         a, i, v = args
         data = context.make_array(signature.args[0])(context, builder, a).data
         i64 = ir.IntType(64)  # as an integer: x86 has a non-temporal store for those (movnti)
-        ptr = builder.bitcast(builder.gep(data, [i]), i64.as_pointer())
+        ptr = builder.bitcast(builder.gep(data, [i], inbounds=True), i64.as_pointer())
         store = builder.store(builder.bitcast(v, i64), ptr)
         one = ir.Constant(ir.IntType(32), 1)
         store.set_metadata("nontemporal", builder.module.add_metadata([one]))
@@ -128,14 +149,16 @@ def _pair(context, builder, signature, args):
     vt = ir.VectorType(ir.DoubleType(), 2)
     v = builder.insert_element(ir.Constant(vt, None), x, ir.Constant(ir.IntType(32), 0))
     v = builder.insert_element(v, y, ir.Constant(ir.IntType(32), 1))
-    return v, builder.bitcast(builder.gep(data, [i]), vt.as_pointer())
+    return v, builder.bitcast(builder.gep(data, [i], inbounds=True), vt.as_pointer())
 
 
 @intrinsic
 def _stream2(typingctx, arr, index, re, im):
-    """``arr[index:index + 2] = re, im`` as one non-temporal 16-byte store (``movntpd``); the
-    address must be 16-byte aligned."""
-    sig = types.void(arr, index, re, im)
+    """``arr.flat[index:index + 2] = re, im`` (float64) as one non-temporal 16-byte store
+    (``movntpd``); the address must be 16-byte aligned."""
+    if not _flat(arr, True):
+        return None
+    sig = types.void(arr, types.intp, arr.dtype, arr.dtype)
 
     def codegen(context, builder, signature, args):
         v, ptr = _pair(context, builder, signature, args)
@@ -149,8 +172,10 @@ def _stream2(typingctx, arr, index, re, im):
 
 @intrinsic
 def _put2(typingctx, arr, index, re, im):
-    """``arr[index:index + 2] = re, im`` as one 16-byte store, without the wrap-around."""
-    sig = types.void(arr, index, re, im)
+    """``arr.flat[index:index + 2] = re, im`` (float64) as one 16-byte store."""
+    if not _flat(arr, True):
+        return None
+    sig = types.void(arr, types.intp, arr.dtype, arr.dtype)
 
     def codegen(context, builder, signature, args):
         v, ptr = _pair(context, builder, signature, args)
@@ -162,13 +187,15 @@ def _put2(typingctx, arr, index, re, im):
 
 @intrinsic
 def _put(typingctx, arr, index, value):
-    """``arr[index] = value`` (1-D float64), without the negative-index wrap-around."""
-    sig = types.void(arr, index, value)
+    """``arr.flat[index] = value``."""
+    if not _flat(arr):
+        return None
+    sig = types.void(arr, types.intp, arr.dtype)
 
     def codegen(context, builder, signature, args):
         a, i, v = args
         data = context.make_array(signature.args[0])(context, builder, a).data
-        builder.store(v, builder.gep(data, [i]))
+        builder.store(v, builder.gep(data, [i], inbounds=True))
         return context.get_dummy_value()
 
     return sig, codegen
@@ -176,13 +203,15 @@ def _put(typingctx, arr, index, value):
 
 @intrinsic
 def _get(typingctx, arr, index):
-    """``arr[index]`` (1-D), without the negative-index wrap-around."""
-    sig = arr.dtype(arr, index)
+    """``arr.flat[index]``."""
+    if not _flat(arr):
+        return None
+    sig = arr.dtype(arr, types.intp)
 
     def codegen(context, builder, signature, args):
         a, i = args
         data = context.make_array(signature.args[0])(context, builder, a).data
-        return builder.load(builder.gep(data, [i]))
+        return builder.load(builder.gep(data, [i], inbounds=True))
 
     return sig, codegen
 
@@ -208,7 +237,9 @@ def _fence(typingctx):
 def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
     """Fill ``out[d0:d1]`` with ``(j w)^power Y_i / Y_0`` of designs ``d0:d1``, or its magnitude.
 
-    ``m``, ``kinv = 1/k``, ``tau = b/k`` have shape (designs, n); ``w`` (nf,) [rad/s].
+    ``m`` [kg], ``kinv = 1/k`` [m/N], ``tau = b/k`` [s] have shape (designs, n); ``w`` (nf,)
+    [rad/s]; every array C-contiguous (read and written at flat indices: another layout does
+    not compile).
     ``out`` is float64 (designs, nf, columns) whatever is stored, so one compiled version
     serves every output: ``mode`` 0 every mass, complex (``columns = 2 n``: the complex128
     output viewed as float64), 1 every mass, magnitude (``n``), 2 the surface, complex (2),
@@ -238,54 +269,58 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
             blk = BLOCK
         if blk < 16:
             blk = 16
+    # the work rows, blk long (2-D accesses in the loops over a block: with 1-D ones at row
+    # offsets LLVM's vectorised full-mode loops measured 25 % slower); the writes read them
+    # through _get's flat index, row r from r * blk
     work = np.empty((2 * rows + 4, blk))
-    wf = work.reshape(work.size)
+    im = rows * blk  # a row's imaginary part lies im further (flat)
     g = 2 * rows  # rows g, g + 1: G; g + 2: |prod zt|^2; g + 3: |H| of the surface
     pairs = not magnitude  # complex values
-    src = np.empty(cols, np.int64)  # column c of out comes from work row src[c] / blk
-    for c in range(cols):
-        r = c // 2 + 1 + (c % 2) * rows  # every mass, complex
-        if surface and magnitude:
-            r = g + 3
-        elif surface:
-            r = c * rows
-        elif magnitude:
-            r = c + 1
-        src[c] = r * blk
+    # where the writes read: mass c // 2 of a complex output (its real part; the imaginary
+    # im further) from row start x0 + (c // 2) blk, mass c of a magnitude one from (c + 1) blk
+    x0 = 0 if surface else blk
+    if surface and magnitude:
+        x0 = (g + 3) * blk
     c0 = 1.0 if power == 0 else 0.0  # (j w)^power = c0 - c2 w^2 + j c1 w, without branches
     c1 = 1.0 if power == 1 else 0.0
     c2 = 1.0 if power == 2 else 0.0
     odd = n % 2  # then the descent starts with a link that changes nothing (k = b = m = 0)
     top = n - 1 + odd
     for d in range(d0, d1):
-        md, kd, td = m[d], kinv[d], tau[d]
-        o = out[d].reshape(nf * cols)
+        dn = d * n  # design d's parameters start here in m, kinv, tau (flat)
+        od = d * nf * cols  # and its values in out
         bad = np.int64(0)  # not a literal 0: numba types the loop in 2 rounds, not 4
         for j0 in range(0, nf, blk):
             nb_ = nf - j0
             if nb_ > blk:
                 nb_ = blk
-            wb = w[j0 : j0 + nb_]
             u = (top + 1) % 3 if surface else top + 1
-            mtop = md[n - 1]
+            mtop = _get(m, dn + n - 1)
             for jj in range(nb_):
+                wj = _get(w, j0 + jj)
                 work[u, jj] = 1.0
                 work[rows + u, jj] = 0.0
-                work[g, jj] = wb[jj] * wb[jj] * mtop
+                work[g, jj] = wj * wj * mtop
                 work[g + 1, jj] = 0.0
                 work[g + 2, jj] = 1.0
             for i in range(top, 0, -2):  # links i, i - 1 (masses i - 1, i - 2 below them)
-                ka = kd[i] if i < n else 0.0
-                ta = td[i] if i < n else 0.0
-                ma = md[i - 1] if i < n else 0.0
-                kb = kd[i - 1]
-                tb = td[i - 1]
-                mb = md[i - 2] if i > 1 else 0.0
-                ru, ra, rb = (i + 1) % 3, i % 3, (i - 1) % 3  # the surface: three rows in turn
-                if not surface:
-                    ru, ra, rb = i + 1, i, i - 1
+                ka = _get(kinv, dn + i) if i < n else 0.0
+                ta = _get(tau, dn + i) if i < n else 0.0
+                ma = _get(m, dn + i - 1) if i < n else 0.0
+                kb = _get(kinv, dn + i - 1)
+                tb = _get(tau, dn + i - 1)
+                mb = _get(m, dn + i - 2) if i > 1 else 0.0
+                # the rows of Y above, between and below the two links (the surface: three
+                # rows in turn)
+                ru = i + 1
+                ra = i
+                rb = i - 1
+                if surface:
+                    ru = (i + 1) % 3
+                    ra = i % 3
+                    rb = (i - 1) % 3
                 for jj in range(nb_):
-                    wj = wb[jj]
+                    wj = _get(w, j0 + jj)
                     w2j = wj * wj
                     yr = work[ru, jj]
                     yi = work[rows + ru, jj]
@@ -295,16 +330,17 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
                     nyr = yr - z * yi - ka * gr
                     nyi = yi + z * yr - ka * gi
                     s = w2j * ma
-                    gr, gi = gr - z * gi + s * nyr, gi + z * gr + s * nyi
+                    hr = gr - z * gi + s * nyr  # G between the links
+                    gi = gi + z * gr + s * nyi
                     sp = work[g + 2, jj] * (1.0 + z * z)
                     work[ra, jj] = nyr
                     work[rows + ra, jj] = nyi
                     z = wj * tb
-                    yr = nyr - z * nyi - kb * gr
+                    yr = nyr - z * nyi - kb * hr
                     yi = nyi + z * nyr - kb * gi
                     s = w2j * mb
-                    work[g, jj] = gr - z * gi + s * yr
-                    work[g + 1, jj] = gi + z * gr + s * yi
+                    work[g, jj] = hr - z * gi + s * yr
+                    work[g + 1, jj] = gi + z * hr + s * yi
                     work[g + 2, jj] = sp * (1.0 + z * z)  # |prod zt_i|^2, real
                     work[rb, jj] = yr
                     work[rows + rb, jj] = yi
@@ -312,7 +348,7 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
                 for jj in range(nb_):
                     yr = work[0, jj]
                     yi = work[rows, jj]
-                    wj = wb[jj]
+                    wj = _get(w, j0 + jj)
                     w2j = wj * wj
                     q = yr * yr + yi * yi
                     a = abs(yr) + abs(yi) + abs(work[g, jj]) + abs(work[g + 1, jj])
@@ -322,7 +358,7 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
                     bad += not ((a < BIG) & (q > TINY) & (sp < BIG) & (h2 < BIG))
             else:
                 for jj in range(nb_):  # P = (j w)^power / Yt_base, in place of the base's row
-                    wj = wb[jj]
+                    wj = _get(w, j0 + jj)
                     yr = work[0, jj]
                     yi = work[rows, jj]
                     q = yr * yr + yi * yi
@@ -336,17 +372,19 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
                 # P times zt_0 .. zt_i, two links per pass (odd n: first a link that changes
                 # nothing, its H into the spare row n + 1); row i + 1 becomes H_i = P Yt_i
                 for i in range(-odd, n, 2):
-                    ta = td[i] if i >= 0 else 0.0
-                    tb = td[i + 1]
+                    ta = _get(tau, dn + i) if i >= 0 else 0.0
+                    tb = _get(tau, dn + i + 1)
                     if surface:
                         for jj in range(nb_):
-                            wj = wb[jj]
+                            wj = _get(w, j0 + jj)
                             pr = work[0, jj]
                             pi = work[rows, jj]
                             z = wj * ta
-                            pr, pi = pr - pi * z, pi + pr * z
+                            qr = pr - pi * z
+                            pi = pi + pr * z
                             z = wj * tb
-                            pr, pi = pr - pi * z, pi + pr * z
+                            pr = qr - pi * z
+                            pi = pi + qr * z
                             work[0, jj] = pr
                             work[rows, jj] = pi
                             bad += not (abs(pr) + abs(pi) < BIG)
@@ -354,21 +392,23 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
                     ra = i + 1 if i >= 0 else n + 1
                     rb = i + 2
                     for jj in range(nb_):
-                        wj = wb[jj]
+                        wj = _get(w, j0 + jj)
                         pr = work[0, jj]
                         pi = work[rows, jj]
                         z = wj * ta
-                        pr, pi = pr - pi * z, pi + pr * z
-                        qr = work[ra, jj]
-                        qi = work[rows + ra, jj]
-                        work[ra, jj] = pr * qr - pi * qi
-                        work[rows + ra, jj] = pr * qi + pi * qr
+                        qr = pr - pi * z
+                        pi = pi + pr * z
+                        hr = work[ra, jj]
+                        hi = work[rows + ra, jj]
+                        work[ra, jj] = qr * hr - pi * hi
+                        work[rows + ra, jj] = qr * hi + pi * hr
                         z = wj * tb
-                        pr, pi = pr - pi * z, pi + pr * z
-                        qr = work[rb, jj]
-                        qi = work[rows + rb, jj]
-                        work[rb, jj] = pr * qr - pi * qi
-                        work[rows + rb, jj] = pr * qi + pi * qr
+                        pr = qr - pi * z
+                        pi = pi + qr * z
+                        hr = work[rb, jj]
+                        hi = work[rows + rb, jj]
+                        work[rb, jj] = pr * hr - pi * hi
+                        work[rows + rb, jj] = pr * hi + pi * hr
                         work[0, jj] = pr
                         work[rows, jj] = pi
                         bad += not (abs(pr) + abs(pi) < BIG)  # the product in range
@@ -381,31 +421,31 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
             # contiguous writes: out[d, j, :] for j in the block (the state is transposed here)
             if pairs:  # complex: one 16-byte store per value (aligned when streamed: movntpd)
                 for jj in range(nb_):
-                    k = cols * (j0 + jj)
+                    k = od + cols * (j0 + jj)
+                    x = x0 + jj
                     for c in range(0, cols, 2):
-                        x = _get(wf, _get(src, c) + jj)
-                        y = _get(wf, _get(src, c + 1) + jj)
                         if stream:
-                            _stream2(o, k + c, x, y)
+                            _stream2(out, k + c, _get(work, x), _get(work, x + im))
                         else:
-                            _put2(o, k + c, x, y)
-            elif cols == 1:  # the surface's magnitude: a plain copy (vectorised unless streamed)
-                s0 = src[0]
+                            _put2(out, k + c, _get(work, x), _get(work, x + im))
+                        x += blk
+            elif cols == 1:  # one magnitude: a plain copy (vectorised unless streamed)
+                k = od + j0
                 for jj in range(nb_):
-                    v = _get(wf, s0 + jj)
                     if stream:
-                        _stream(o, j0 + jj, v)
+                        _stream(out, k + jj, _get(work, x0 + jj))
                     else:
-                        _put(o, j0 + jj, v)
+                        _put(out, k + jj, _get(work, x0 + jj))
             else:
                 for jj in range(nb_):
-                    k = cols * (j0 + jj)
+                    k = od + cols * (j0 + jj)
+                    x = x0 + jj
                     for c in range(cols):
-                        v = _get(wf, _get(src, c) + jj)
                         if stream:
-                            _stream(o, k + c, v)
+                            _stream(out, k + c, _get(work, x))
                         else:
-                            _put(o, k + c, v)
+                            _put(out, k + c, _get(work, x))
+                        x += blk
         if bad:  # rare: the caller recomputes this design with response_scaled
             flags[d] = 1
     if stream:
@@ -517,8 +557,8 @@ def first_natural_frequency(md, kd):
     flex = 0.0
     tr = 0.0
     for i in range(n):
-        flex += kd[i]
-        tr += md[i] * flex
+        flex += _get(kd, i)
+        tr += _get(md, i) * flex
     x = 1.0 / tr
     for _ in range(100):
         # q_i = a_i - x - e_{i-1}^2 / q_{i-1};  a_i = (k_i + k_{i+1}) / m_i, e_i^2 = k_{i+1}^2 / (m_i m_{i+1})
@@ -526,19 +566,21 @@ def first_natural_frequency(md, kd):
         dq = 0.0
         s = 0.0  # sum of q_i' / q_i = p'(x) / p(x)
         for i in range(n):
-            ki = 1.0 / kd[i]
-            kup = 1.0 / kd[i + 1] if i + 1 < n else 0.0
-            a = (ki + kup) / md[i]
+            ki = 1.0 / _get(kd, i)
+            kup = 1.0 / _get(kd, i + 1) if i + 1 < n else 0.0
+            mi = _get(md, i)
+            a = (ki + kup) / mi
             if i == 0:
                 nq = a - x
                 ndq = -1.0
             else:
-                e2 = ki * ki / (md[i] * md[i - 1])
+                e2 = ki * ki / (mi * _get(md, i - 1))
                 nq = a - x - e2 / q
                 ndq = -1.0 + e2 * dq / (q * q)
             if not nq > 0.0:  # x reached the lowest eigenvalue (rounding): done
                 return math.sqrt(x) / (2.0 * math.pi)
-            q, dq = nq, ndq
+            q = nq
+            dq = ndq
             s += dq / q
         step = -1.0 / s  # Newton: x - p / p' (> 0 below the lowest eigenvalue)
         x += step
@@ -573,33 +615,34 @@ def first_peak(m, kinv, tau, scan, tol, fr, peak, f1, d0, d1):
     One compiled evaluation of gains serves every phase (start, walk, golden section, final
     gain): the search is a loop whose body evaluates ``count`` frequencies, vectorised over
     them (a walk takes ``SCAN_CHUNK`` at a time), and then advances the phase. One copy of the
-    recursion instead of one per call site keeps the first compile short.
+    recursion instead of one per call site keeps the first compile short; ``m``, ``kinv``,
+    ``tau`` (designs, n) and ``scan`` are read at flat indices, so they must be C-contiguous.
     """
     n = m.shape[1]
     points = scan.shape[0]
     end = points + _WALK_LIMIT  # the walk's last position
     first = SCAN_CHUNK if points > SCAN_CHUNK else points  # the first chunk: the scan's start
     golden = (math.sqrt(5.0) - 1.0) / 2.0
-    # rows: frequency [Hz], Y (re, im), G (re, im), |prod zt|^2, gain^2; a column per frequency
-    work = np.empty((7, SCAN_CHUNK))
-    F = work[0]
-    Yr = work[1]
-    Yi = work[2]
-    Gr = work[3]
-    Gi = work[4]
-    P = work[5]
-    G2 = work[6]
+    # rows of SCAN_CHUNK, one column per frequency, read and written at flat indices through
+    # _get/_put (less code to type and lower than views and their getitems): frequency [Hz]
+    # (row 0, from F), Y (re, im), G (re, im), |prod zt|^2, gain^2 (from YR ... G2)
+    F = np.empty((7, SCAN_CHUNK))  # the shape of response's work array: one np.empty compile
+    YR = SCAN_CHUNK
+    YI = 2 * SCAN_CHUNK
+    GR = 3 * SCAN_CHUNK
+    GI = 4 * SCAN_CHUNK
+    PS = 5 * SCAN_CHUNK
+    G2 = 6 * SCAN_CHUNK
     for d in range(d0, d1):
-        md = m[d]
-        kd = kinv[d]
-        td = tau[d]
-        fd = first_natural_frequency(md, kd)
+        dn = d * n  # design d's parameters start here in m, kinv, tau (flat)
+        fd = first_natural_frequency(m[d], kinv[d])
+        mtop = _get(m, dn + n - 1)
         f1[d] = fd
         for c in range(first):
-            F[c] = fd * scan[c]
+            _put(F, c, fd * _get(scan, c))
         count = first
         p = first  # the walk's position: a scan point, then a step beyond the window
-        ratio = scan[points - 1] / scan[points - 2]  # beyond the window
+        ratio = _get(scan, points - 1) / _get(scan, points - 2)  # beyond the window
         phase = _START
         safe = np.bool_(True)  # every gain of the walk in range
         it = np.int64(0)  # golden-section steps
@@ -607,35 +650,37 @@ def first_peak(m, kinv, tau, scan, tol, fr, peak, f1, d0, d1):
         while phase != _DONE:
             # the gains^2 at F[:count], unscaled (the recursion of response, surface magnitude)
             for c in range(count):
-                w = 2.0 * math.pi * F[c]
-                Yr[c] = 1.0
-                Yi[c] = 0.0
-                Gr[c] = w * w * md[n - 1]
-                Gi[c] = 0.0
-                P[c] = 1.0
+                w = 2.0 * math.pi * _get(F, c)
+                _put(F, YR + c, 1.0)
+                _put(F, YI + c, 0.0)
+                _put(F, GR + c, w * w * mtop)
+                _put(F, GI + c, 0.0)
+                _put(F, PS + c, 1.0)
             for i in range(n - 1, -1, -1):
-                ti = td[i]
-                ki = kd[i]
-                mb = md[i - 1] if i > 0 else 0.0
+                ti = _get(tau, dn + i)
+                ki = _get(kinv, dn + i)
+                mb = _get(m, dn + i - 1) if i > 0 else 0.0
                 for c in range(count):
-                    w = 2.0 * math.pi * F[c]
+                    w = 2.0 * math.pi * _get(F, c)
                     zi = w * ti
-                    yr = Yr[c]
-                    yi = Yi[c]
-                    gr = Gr[c]
-                    gi = Gi[c]
+                    yr = _get(F, YR + c)
+                    yi = _get(F, YI + c)
+                    gr = _get(F, GR + c)
+                    gi = _get(F, GI + c)
                     nyr = yr - zi * yi - ki * gr
                     nyi = yi + zi * yr - ki * gi
                     sm = w * w * mb
-                    Yr[c] = nyr
-                    Yi[c] = nyi
-                    Gr[c] = gr - zi * gi + sm * nyr
-                    Gi[c] = gi + zi * gr + sm * nyi
-                    P[c] *= 1.0 + zi * zi
+                    _put(F, YR + c, nyr)
+                    _put(F, YI + c, nyi)
+                    _put(F, GR + c, gr - zi * gi + sm * nyr)
+                    _put(F, GI + c, gi + zi * gr + sm * nyi)
+                    _put(F, PS + c, _get(F, PS + c) * (1.0 + zi * zi))
             for c in range(count):
-                G2[c] = P[c] / (Yr[c] * Yr[c] + Yi[c] * Yi[c])
+                yr = _get(F, YR + c)
+                yi = _get(F, YI + c)
+                _put(F, G2 + c, _get(F, PS + c) / (yr * yr + yi * yi))
             if phase == _FINAL:
-                g = G2[0]
+                g = _get(F, G2)
                 peak[d] = math.sqrt(g)
                 fr[d] = np.nan  # the caller redoes the design
                 if safe & (g > TINY) & (g < BIG):
@@ -643,14 +688,14 @@ def first_peak(m, kinv, tau, scan, tol, fr, peak, f1, d0, d1):
                 phase = _DONE
             elif phase == _GOLDEN:  # the new point's gain (two at the first step)
                 if count == 2:
-                    ga = G2[0]
-                    gb = G2[1]
-                elif F[0] == x1:
-                    ga = G2[0]
+                    ga = _get(F, G2)
+                    gb = _get(F, G2 + 1)
+                elif _get(F, 0) == x1:
+                    ga = _get(F, G2)
                 else:
-                    gb = G2[0]
+                    gb = _get(F, G2)
                 count = 1
-                F[0] = 0.5 * (lo + hi)
+                _put(F, 0, 0.5 * (lo + hi))
                 phase = _FINAL
                 if (it < 400) & (hi - lo >= tol) & (x1 < x2):
                     it += 1
@@ -660,34 +705,34 @@ def first_peak(m, kinv, tau, scan, tol, fr, peak, f1, d0, d1):
                         x2 = x1
                         gb = ga
                         x1 = hi - golden * (hi - lo)
-                        F[0] = x1
+                        _put(F, 0, x1)
                     else:  # it lies in [x1, hi]
                         lo = x1
                         x1 = x2
                         ga = gb
                         x2 = lo + golden * (hi - lo)
-                        F[0] = x2
+                        _put(F, 0, x2)
             else:  # the walk: up to the first gain not above the one before
                 c0 = 0
                 if phase == _START:  # its direction, from the scan's first two gains
                     phase = _WALK
-                    prev = F[0]
-                    cur = F[1]
-                    gcur = G2[1]
+                    prev = _get(F, 0)
+                    cur = _get(F, 1)
+                    gcur = _get(F, G2 + 1)
                     c0 = 2
-                    g = G2[0]
+                    g = _get(F, G2)
                     safe = (g > TINY) & (g < BIG) & (gcur > TINY) & (gcur < BIG)
                     if not gcur > g:  # falling at the start: down by the scan's ratio
-                        prev = F[1]
-                        cur = F[0]
+                        prev = _get(F, 1)
+                        cur = _get(F, 0)
                         gcur = g
-                        ratio = scan[0] / scan[1]
+                        ratio = _get(scan, 0) / _get(scan, 1)
                         p = points
                         c0 = count
                 stop = p >= end
                 for c in range(c0, count):
-                    x = F[c]
-                    g = G2[c]
+                    x = _get(F, c)
+                    g = _get(F, G2 + c)
                     safe = safe & (g > TINY) & (g < BIG)
                     if not ((g > gcur) & (x > 0.0)):  # x and prev bracket the peak (at cur)
                         cur = x
@@ -706,8 +751,8 @@ def first_peak(m, kinv, tau, scan, tol, fr, peak, f1, d0, d1):
                     it = 0
                     x1 = hi - golden * (hi - lo)
                     x2 = lo + golden * (hi - lo)
-                    F[0] = x1
-                    F[1] = x2
+                    _put(F, 0, x1)
+                    _put(F, 1, x2)
                     count = 2
                 else:  # the walk's next frequencies: the scan, then on by the ratio
                     count = end - p
@@ -715,6 +760,6 @@ def first_peak(m, kinv, tau, scan, tol, fr, peak, f1, d0, d1):
                         count = SCAN_CHUNK
                     x = cur
                     for c in range(count):
-                        x = fd * scan[p] if p < points else x * ratio
-                        F[c] = x
+                        x = fd * _get(scan, p) if p < points else x * ratio
+                        _put(F, c, x)
                         p += 1
