@@ -26,9 +26,9 @@ vectorise; divisions follow numpy's error model (no zero-division branch in the 
 pass over a block takes two links of the chain, so the state of a frequency stays in registers
 between them and the rows are read and written half as often (an odd chain starts with a link
 that changes nothing: ``k = b = m = 0`` is exactly the identity). The block is written to the
-output contiguously, one frequency's values after the other. Into a large reused ``out=`` with
-non-temporal stores (``movntpd`` per complex value, ``movnti`` per real one; whole lines in
-order): one memory write per cache line, not a read for ownership and a write, as
+output contiguously, one frequency's values after the other. Into a large reused ``out=``
+with non-temporal stores (``movntpd`` per complex value, ``movnti`` per real one; whole lines
+in order): one memory write per cache line, not a read for ownership and a write, as
 ``np.copyto`` writes. A fresh output is written through the cache: its page faults have just
 zeroed those lines there (non-temporal stores measured slower).
 
@@ -51,9 +51,10 @@ of :mod:`floorlib.summaries` call the same kernel.
 optimising the result, so the kernels read their parameters and write their output at flat
 indices through small intrinsics (``_get``, ``_put``, ``_put2``, ``_stream``, ``_stream2``: one
 call to type and one address each; C-contiguous arrays of any dimension) instead of taking row
-views, reshaping and indexing in 2-D, and unpack no tuples. Only the work rows inside the
-vectorised loops over a block keep 2-D indexing: there, flat offsets made LLVM's full-mode loops
-25 % slower.
+views, reshaping and indexing in 2-D; they unpack no tuples, and set values in ``if``
+blocks rather than conditional expressions (each of those is three blocks of its own to type,
+lower and rewrite). Only the work rows inside the vectorised loops over a block keep 2-D
+indexing: there, flat offsets made LLVM's full-mode loops 25 % slower.
 """
 
 from __future__ import annotations
@@ -261,9 +262,11 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
     cols = out.shape[2]  # 2 n, n, 2 or 1
     # rows of Y (real part; the imaginary part ``rows`` further): row i + 1 mass i, row 0 the
     # base, row n + 1 the start above the top; the surface needs only three, in turn
-    rows = 3 if surface else n + 2
-    blk = BLOCK  # numba's min/max would compile as functions of their own: ifs
+    # (ifs, not conditional expressions or numba's min/max: see the module's notes)
+    rows = 3
+    blk = BLOCK
     if not surface:
+        rows = n + 2
         blk = WORK_BYTES // (16 * rows)
         if blk > BLOCK:
             blk = BLOCK
@@ -278,14 +281,23 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
     pairs = not magnitude  # complex values
     # where the writes read: mass c // 2 of a complex output (its real part; the imaginary
     # im further) from row start x0 + (c // 2) blk, mass c of a magnitude one from (c + 1) blk
-    x0 = 0 if surface else blk
-    if surface and magnitude:
-        x0 = (g + 3) * blk
-    c0 = 1.0 if power == 0 else 0.0  # (j w)^power = c0 - c2 w^2 + j c1 w, without branches
-    c1 = 1.0 if power == 1 else 0.0
-    c2 = 1.0 if power == 2 else 0.0
+    x0 = blk
+    if surface:
+        x0 = 0
+        if magnitude:
+            x0 = (g + 3) * blk
+    c0 = c1 = c2 = 0.0  # (j w)^power = c0 - c2 w^2 + j c1 w, without branches in the loops
+    if power == 0:
+        c0 = 1.0
+    elif power == 1:
+        c1 = 1.0
+    elif power == 2:
+        c2 = 1.0
     odd = n % 2  # then the descent starts with a link that changes nothing (k = b = m = 0)
     top = n - 1 + odd
+    u = top + 1  # the row of the start above the top
+    if surface:
+        u = u % 3
     for d in range(d0, d1):
         dn = d * n  # design d's parameters start here in m, kinv, tau (flat)
         od = d * nf * cols  # and its values in out
@@ -294,7 +306,6 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
             nb_ = nf - j0
             if nb_ > blk:
                 nb_ = blk
-            u = (top + 1) % 3 if surface else top + 1
             mtop = _get(m, dn + n - 1)
             for jj in range(nb_):
                 wj = _get(w, j0 + jj)
@@ -304,12 +315,15 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
                 work[g + 1, jj] = 0.0
                 work[g + 2, jj] = 1.0
             for i in range(top, 0, -2):  # links i, i - 1 (masses i - 1, i - 2 below them)
-                ka = _get(kinv, dn + i) if i < n else 0.0
-                ta = _get(tau, dn + i) if i < n else 0.0
-                ma = _get(m, dn + i - 1) if i < n else 0.0
+                ka = ta = ma = mb = 0.0  # the odd chain's first link, the base below the last
+                if i < n:
+                    ka = _get(kinv, dn + i)
+                    ta = _get(tau, dn + i)
+                    ma = _get(m, dn + i - 1)
+                if i > 1:
+                    mb = _get(m, dn + i - 2)
                 kb = _get(kinv, dn + i - 1)
                 tb = _get(tau, dn + i - 1)
-                mb = _get(m, dn + i - 2) if i > 1 else 0.0
                 # the rows of Y above, between and below the two links (the surface: three
                 # rows in turn)
                 ru = i + 1
@@ -372,7 +386,12 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
                 # P times zt_0 .. zt_i, two links per pass (odd n: first a link that changes
                 # nothing, its H into the spare row n + 1); row i + 1 becomes H_i = P Yt_i
                 for i in range(-odd, n, 2):
-                    ta = _get(tau, dn + i) if i >= 0 else 0.0
+                    ta = 0.0  # odd n: first the link that changes nothing, its H in row n + 1
+                    ra = n + 1
+                    if i >= 0:
+                        ta = _get(tau, dn + i)
+                        ra = i + 1
+                    rb = i + 2
                     tb = _get(tau, dn + i + 1)
                     if surface:
                         for jj in range(nb_):
@@ -389,8 +408,6 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
                             work[rows, jj] = pi
                             bad += not (abs(pr) + abs(pi) < BIG)
                         continue
-                    ra = i + 1 if i >= 0 else n + 1
-                    rb = i + 2
                     for jj in range(nb_):
                         wj = _get(w, j0 + jj)
                         pr = work[0, jj]
@@ -567,7 +584,9 @@ def first_natural_frequency(md, kd):
         s = 0.0  # sum of q_i' / q_i = p'(x) / p(x)
         for i in range(n):
             ki = 1.0 / _get(kd, i)
-            kup = 1.0 / _get(kd, i + 1) if i + 1 < n else 0.0
+            kup = 0.0
+            if i + 1 < n:
+                kup = 1.0 / _get(kd, i + 1)
             mi = _get(md, i)
             a = (ki + kup) / mi
             if i == 0:
@@ -621,7 +640,9 @@ def first_peak(m, kinv, tau, scan, tol, fr, peak, f1, d0, d1):
     n = m.shape[1]
     points = scan.shape[0]
     end = points + _WALK_LIMIT  # the walk's last position
-    first = SCAN_CHUNK if points > SCAN_CHUNK else points  # the first chunk: the scan's start
+    first = points  # the first chunk: the scan's start
+    if first > SCAN_CHUNK:
+        first = SCAN_CHUNK
     golden = (math.sqrt(5.0) - 1.0) / 2.0
     # rows of SCAN_CHUNK, one column per frequency, read and written at flat indices through
     # _get/_put (less code to type and lower than views and their getitems): frequency [Hz]
@@ -659,7 +680,9 @@ def first_peak(m, kinv, tau, scan, tol, fr, peak, f1, d0, d1):
             for i in range(n - 1, -1, -1):
                 ti = _get(tau, dn + i)
                 ki = _get(kinv, dn + i)
-                mb = _get(m, dn + i - 1) if i > 0 else 0.0
+                mb = 0.0
+                if i > 0:
+                    mb = _get(m, dn + i - 1)
                 for c in range(count):
                     w = 2.0 * math.pi * _get(F, c)
                     zi = w * ti
@@ -760,6 +783,9 @@ def first_peak(m, kinv, tau, scan, tol, fr, peak, f1, d0, d1):
                         count = SCAN_CHUNK
                     x = cur
                     for c in range(count):
-                        x = fd * _get(scan, p) if p < points else x * ratio
+                        if p < points:
+                            x = fd * _get(scan, p)
+                        else:
+                            x = x * ratio
                         _put(F, c, x)
                         p += 1
