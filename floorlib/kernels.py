@@ -30,7 +30,10 @@ output contiguously, one frequency's values after the other. Into a large reused
 with non-temporal stores (``movntpd`` per complex value, ``movnti`` per real one; whole lines
 in order): one memory write per cache line, not a read for ownership and a write, as
 ``np.copyto`` writes. A fresh output is written through the cache: its page faults have just
-zeroed those lines there (non-temporal stores measured slower).
+zeroed those lines there (non-temporal stores measured slower). So is the surface's magnitude
+(one value per frequency), always: LLVM vectorises that copy into plain stores whatever the
+hint asks (no ``movnti`` in its compiled code; with the hint and without, it ran at the same
+speed), so a streaming copy of it only cost first-use compile time.
 
 **Any chain length.** For long chains or high frequencies ``Yt`` grows like the product of the
 links' ``w^2 m / k`` and overflows double precision (n = 100 at 1 kHz: 10³⁰⁰), although the answer
@@ -244,7 +247,8 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
     ``out`` is float64 (designs, nf, columns) whatever is stored, so one compiled version
     serves every output: ``mode`` 0 every mass, complex (``columns = 2 n``: the complex128
     output viewed as float64), 1 every mass, magnitude (``n``), 2 the surface, complex (2),
-    3 the surface, magnitude (1). ``stream``: non-temporal stores, for a large ``out`` the
+    3 the surface, magnitude (1). ``stream``: non-temporal stores (not for the surface's
+    magnitude, written through the cache whatever ``stream`` says), for a large ``out`` the
     caller reuses (then a complex ``out`` must be 16-byte aligned, as numpy allocates it:
     one aligned 16-byte store per value); else through the cache (a fresh output's pages
     were just zeroed there by the page faults).
@@ -446,13 +450,10 @@ def response(m, kinv, tau, w, power, mode, out, flags, stream, d0, d1):
                         else:
                             _put2(out, k + c, _get(work, x), _get(work, x + im))
                         x += blk
-            elif cols == 1:  # one magnitude: a plain copy (vectorised unless streamed)
+            elif cols == 1:  # one magnitude: a plain copy (vectorised; see the module's notes)
                 k = od + j0
                 for jj in range(nb_):
-                    if stream:
-                        _stream(out, k + jj, _get(work, x0 + jj))
-                    else:
-                        _put(out, k + jj, _get(work, x0 + jj))
+                    _put(out, k + jj, _get(work, x0 + jj))
             else:
                 for jj in range(nb_):
                     k = od + cols * (j0 + jj)
