@@ -140,7 +140,9 @@ def test_interrupt_exit_code_flush_and_cpu(use):
                 "import time\nt = time.process_time()\nwhile time.process_time() - t < 0.5: pass"
             )
             assert (await kc.get_shell_msg(timeout=60))["content"]["status"] == "ok"
-            kc.execute("time.sleep(60)")
+            # stop_on_error=False: the kernel would otherwise abort the next request if it came
+            # within its abort window after the interrupt's error (a race, seen in CI)
+            kc.execute("time.sleep(60)", stop_on_error=False)
             await asyncio.sleep(1.0)
             await km.interrupt_kernel()
             reply = await kc.get_shell_msg(timeout=30)
