@@ -12,7 +12,7 @@ runs:
   - template: notebooks/time_response.ipynb
     output: notebooks/time_response_v2_bench.ipynb
     title: "Time responses of variant 2, bench-corrected absorbers (Fig. 7)"
-    parameters: {variant: 2, preset: bench_corrected}
+    parameters: {variant: 2, preset: bench_corrected, cross_check: false}
     depends: [data/floor_parameters.yml]
   - template: notebooks/inverse_fit.ipynb
     output: notebooks/inverse_fit.ipynb

@@ -131,6 +131,7 @@ def time_other(tmp_path_factory):
         sweep=[1.0, 100.0, 40],
         ramp_periods=2.0,
         fig7_frequency=30.0,
+        cross_check=False,  # as the book's bench-corrected page
     )
 
 
@@ -191,6 +192,7 @@ def test_time_response_other_parameters(time_other):
     g = time_other
     assert g["f_iso"] == pytest.approx(g["f_iso_sdof"], rel=0.01)
     assert g["ramp_periods"] == 2.0 and g["fig7_frequency"] == 30.0
+    assert "max_deviation_methods" not in g  # cross_check=False: no numerical integration
     for f, key in ((3.0, "3"), (30.0, "30")):
         expected = dense_reduction(f, variant=1, preset="bench_corrected", mp=300.0)
         assert g[f"red_steady_{key}"] == pytest.approx(expected, rel=2e-3)
@@ -201,6 +203,7 @@ def test_time_response_bad_parameters(tmp_path):
     assert "variant" in fails_early("time_response", tmp_path, variant=7)
     assert "frequencies" in rejected("time_response", frequencies=[5.0, -2.0])
     assert "ramp_periods" in rejected("time_response", ramp_periods=1.3)
+    assert "cross_check" in rejected("time_response", cross_check="yes")
 
 
 # --- layer AFRs ------------------------------------------------------------------------------
