@@ -233,8 +233,12 @@ def peak_memory(n_era: int, n_mp: int, nf: int) -> dict:
     }
 
 
-def compile_times() -> dict:
+def compile_times(runs: int = 3) -> dict:
     """First-call cost in fresh processes: numba cache empty (compile) and warm (load).
+
+    ``runs`` pairs of fresh processes (each pair with a cache of its own: the first compiles
+    into it, the second loads it); every figure is the median over the runs, and ``runs``
+    lists each run's totals (the machine is shared: one process can land on a busy moment).
 
     The first use of every kernel the book uses: the complex response, the surface magnitude,
     the resonance and the summaries. Wall and CPU seconds of this process (the machine is
@@ -260,18 +264,31 @@ def compile_times() -> dict:
     )
     names = ("import", "first_transmissibility", "first_surface_gain", "first_resonance")
     names += ("first_summaries",)
+    measured: dict[str, list] = {"cold_cache": [], "warm_cache": []}
+    for _ in range(runs):
+        with tempfile.TemporaryDirectory() as cache:
+            for label in ("cold_cache", "warm_cache"):
+                env = dict(os.environ, NUMBA_CACHE_DIR=cache)
+                p = subprocess.run(
+                    [sys.executable, "-c", code],
+                    capture_output=True,
+                    text=True,
+                    check=True,
+                    env=env,
+                )
+                measured[label].append(list(map(float, p.stdout.split())))
     out = {}
-    with tempfile.TemporaryDirectory() as cache:
-        for label in ("cold_cache", "warm_cache"):
-            env = dict(os.environ, NUMBA_CACHE_DIR=cache)
-            p = subprocess.run(
-                [sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env
-            )
-            v = list(map(float, p.stdout.split()))
-            out[label] = {name: v[2 * i] for i, name in enumerate(names)}
-            out[label]["cpu"] = {name: v[2 * i + 1] for i, name in enumerate(names)}
-            out[label]["kernels_total"] = sum(v[2 * i] for i in range(1, len(names)))
-            out[label]["kernels_total_cpu"] = sum(v[2 * i + 1] for i in range(1, len(names)))
+    for label, vs in measured.items():
+        med = [statistics.median(v[i] for v in vs) for i in range(len(vs[0]))]
+        out[label] = {name: med[2 * i] for i, name in enumerate(names)}
+        out[label]["cpu"] = {name: med[2 * i + 1] for i, name in enumerate(names)}
+        totals = [sum(v[2 * i] for i in range(1, len(names))) for v in vs]
+        cpus = [sum(v[2 * i + 1] for i in range(1, len(names))) for v in vs]
+        out[label]["kernels_total"] = statistics.median(totals)
+        out[label]["kernels_total_cpu"] = statistics.median(cpus)
+        out[label]["runs"] = [
+            {"kernels_total": t, "kernels_total_cpu": c} for t, c in zip(totals, cpus, strict=True)
+        ]
     return out
 
 
@@ -592,12 +609,12 @@ def targets(
         tg["3_cold_start_seconds"] = _target(
             c["cold_cache"]["kernels_total"],
             3.0,
-            what="first use of every kernel, empty numba cache [s, wall]",
+            what="first use of every kernel, empty numba cache [s, wall; median of 3 fresh processes]",
         )
         tg["3_warm_start_seconds"] = _target(
             c["warm_cache"]["kernels_total"],
             0.5,
-            what="the same in a second process (cache) [s, wall]",
+            what="the same in a second process (cache) [s, wall; median of 3]",
         )
     res["targets"] = tg
     res["machine"] = machine()
