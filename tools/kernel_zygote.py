@@ -57,6 +57,7 @@ import socket
 import subprocess
 import sys
 import threading
+import time
 from pathlib import Path
 
 # What every notebook imports (counted over the book's notebooks), plus the kernel itself.
@@ -223,8 +224,6 @@ class ForkedKernel:
         return self.returncode
 
     def wait(self, timeout: float | None = None) -> int:
-        import time
-
         end = None if timeout is None else time.monotonic() + timeout
         while self.poll() is None:
             if end is not None and time.monotonic() > end:
@@ -305,7 +304,6 @@ def _serve(fd: int) -> dict | None:
     client closes the socket."""
     import gc
     import importlib
-    import time
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the builder's; it closes the socket
     sock = socket.socket(fileno=fd)
